@@ -1,5 +1,6 @@
 import { defineConfig } from 'vite';
 import { playwright } from '@vitest/browser-playwright';
+import { serveFolder } from './build/serveFolder.js';
 
 // Debian's Chromium: Playwright's own browser download cannot work offline.
 const chromium = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -7,6 +8,7 @@ const chromium = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
 export default defineConfig({
   // JSAmbisonics (CommonJS) reads `global`.
   define: { global: 'globalThis' },
+  plugins: [serveFolder('scenes', '/scenes/'), serveFolder('hrtf', '/hrtf/')],
   server: { host: '127.0.0.1' },
   preview: { host: '127.0.0.1' },
   worker: { format: 'es' },
