@@ -1,0 +1,71 @@
+// The exact number of Web Audio nodes the engine builds for a plan, by kind. The engine reuses these
+// functions, so the counts shown to the user (and asserted in tests) are the graph that runs.
+
+/** @typedef {import('../acoustics/types.js').AmbiType} AmbiType */
+/** @typedef {{channels:number}} BufferLike */
+/** @typedef {{order:number, nfc:boolean}} PathLike */
+
+/** @param {BufferLike[]} buffers one AudioBufferSourceNode per file */
+export const bufferSourceCount = (buffers) => buffers.length;
+/** @param {BufferLike[]} buffers a ChannelSplitterNode only where a file has several channels */
+export const splitterCount = (buffers) => buffers.filter((b) => b.channels > 1).length;
+/** @param {PathLike[]} paths one DelayNode per path (eq. 7, Doppler) */
+export const delayCount = (paths) => paths.length;
+/** @param {PathLike[]} paths one GainNode per path: speaker gain × eq. (6) × eq. (5) */
+export const pathGainCount = (paths) => paths.length;
+/** @param {PathLike[]} paths a BiquadFilterNode on reflected paths only */
+export const lowpassCount = (paths) => paths.filter((p) => p.order > 0).length;
+/** @param {PathLike[]} paths one AudioWorkletNode per path with NFC */
+export const nfcCount = (paths) => paths.filter((p) => p.nfc).length;
+/** @param {PathLike[]} paths @param {number} channels one GainNode per path and channel (eq. 1) */
+export const encoderGainCount = (paths, channels) => paths.length * channels;
+/** @param {number} channels one summing GainNode per Ambisonics channel */
+export const encoderBusCount = (channels) => channels;
+/** @param {number} channels */
+export const rotatorBusCount = (channels) => channels;
+/** @param {number} channels one stereo-IR ConvolverNode per channel (SH-domain decoder) */
+export const convolverCount = (channels) => channels;
+/** Crossfade gain + master gain. */
+export const outputCount = () => 2;
+
+/**
+ * Rotation gains: 3D rotates each degree n ≥ 1 by a full (2n+1)×(2n+1) block; 2D and mixed rotate
+ * by yaw only, one 2×2 block per horizontal (sin mφ, cos mφ) pair, m = 1..N. W (and mixed's Z) pass
+ * straight through.
+ * @param {AmbiType} type
+ * @param {number} order
+ * @returns {number}
+ */
+export function rotatorGainCount(type, order) {
+  if (type === '3D') {
+    let n2 = 0;
+    for (let n = 1; n <= order; n++) n2 += (2 * n + 1) * (2 * n + 1);
+    return n2;
+  }
+  if (type === '2D' || type === 'mixed') return 4 * order;
+  throw new RangeError(`rotatorGainCount: unknown Ambisonics type ${JSON.stringify(type)}`);
+}
+
+/**
+ * @param {{buffers: BufferLike[], paths: PathLike[], type: AmbiType, order: number, channels: number}} g
+ * @returns {Record<string, number>} per kind, plus `total`
+ */
+export function nodeCounts({ buffers, paths, type, order, channels }) {
+  /** @type {Record<string, number>} */
+  const counts = {
+    bufferSources: bufferSourceCount(buffers),
+    splitters: splitterCount(buffers),
+    delays: delayCount(paths),
+    pathGains: pathGainCount(paths),
+    lowpasses: lowpassCount(paths),
+    nfc: nfcCount(paths),
+    encoderGains: encoderGainCount(paths, channels),
+    encoderBuses: encoderBusCount(channels),
+    rotatorGains: rotatorGainCount(type, order),
+    rotatorBuses: rotatorBusCount(channels),
+    convolvers: convolverCount(channels),
+    output: outputCount(),
+  };
+  counts.total = Object.values(counts).reduce((a, b) => a + b, 0);
+  return counts;
+}
