@@ -1,0 +1,348 @@
+// The page controller: owns the state (scene, settings, pose, HRTF) and wires controls, canvas,
+// navigation and the audio session together. Failed loads never replace what is playing.
+import { parseScene } from '../scene/parse.js';
+import { makeRenderPlan } from '../plan/renderPlan.js';
+import { computeFrame } from '../acoustics/frame.js';
+import { RoomCanvas } from './roomCanvas.js';
+import { ProblemsPanel } from './problemsPanel.js';
+import { bindSettingsForm } from './settingsForm.js';
+import { constrainPose, stepPose, wrapAngle } from './navigation.js';
+import { BUNDLED_SCENES, BUNDLED_HRTFS } from './bundled.js';
+import { splitDropped, matchDroppedFile } from './droppedFiles.js';
+import { AudioSession } from './audioSession.js';
+import { StatusLine } from './statusLine.js';
+import { bindHeadTracker } from './trackerControls.js';
+import { bindRenderControls } from './renderControls.js';
+
+const DEG = Math.PI / 180;
+
+/** @typedef {import('../acoustics/types.js').Pose} Pose */
+/** @typedef {import('./settingsForm.js').UiSettings} UiSettings */
+
+export class App {
+  /** @param {Document} doc */
+  constructor(doc) {
+    this.doc = doc;
+    const $ = (id) => /** @type {any} */ (doc.getElementById(id));
+    this.$ = $;
+    this.canvas = new RoomCanvas($('room'));
+    this.problems = new ProblemsPanel($('problems'));
+    this.status = new StatusLine($('status'));
+    /** @type {import('../scene/types.js').Scene|null} */
+    this.scene = null;
+    this.sceneLabel = '';
+    /** @type {import('../acoustics/types.js').RenderPlan|null} */
+    this.plan = null;
+    /** @type {import('../acoustics/types.js').FrameParams|undefined} */
+    this.frame = undefined;
+    /** @type {Pose} */
+    this.pose = { x: 1, y: 1, z: 1.6, yaw: Math.PI / 2, pitch: 0, roll: 0 };
+    /** Head offset from the sliders and the tracker, added to the walking direction. */
+    this.head = { azimuth: 0, elevation: 0 };
+    /** @type {Float64Array|null} tracker rotation (R_head, row-major) or null */
+    this.trackerR = null;
+    this.keys = { forward: 0, turn: 0 };
+    this.allowOutside = false;
+    this.hover = -1;
+    this.dirty = true;
+    this.session = new AudioSession();
+    this.settingsForm = bindSettingsForm(doc, { type: '3D', order: 3, imageOrder: 1, nfc: true, decoder: 'magls', maxRE: false },
+      (s) => this.applySettings(s));
+    this.settings = this.settingsForm.read();
+  }
+
+  async start() {
+    this.bindControls();
+    this.bindCanvas();
+    this.bindKeyboard();
+    bindHeadTracker(this);
+    bindRenderControls(this);
+    const params = new URLSearchParams(this.doc.defaultView?.location.search || '');
+    const sceneUrl = params.get('scene');
+    const hrtfUrl = params.get('hrtf');
+    await this.loadHrtf(hrtfUrl ? { label: hrtfUrl, url: hrtfUrl } : BUNDLED_HRTFS[0]);
+    await this.loadSceneUrl(sceneUrl || BUNDLED_SCENES[0].url, sceneUrl || BUNDLED_SCENES[0].label);
+    this.loop();
+  }
+
+  // ---- scene -------------------------------------------------------------------------------
+
+  /** @param {string} url @param {string} label */
+  async loadSceneUrl(url, label) {
+    const abs = new URL(url, this.doc.baseURI).href;
+    let text;
+    try {
+      const res = await fetch(abs);
+      if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      text = await res.text();
+    } catch (e) {
+      this.problems.show(`Could not load ${label}`, [{ path: '', message: `${abs}: ${e.message}`, severity: 'error' }]);
+      return false;
+    }
+    return this.useSceneText(text, abs, label);
+  }
+
+  /**
+   * @param {string} text
+   * @param {string} baseUrl
+   * @param {string} label
+   * @param {(file: string) => string|null} [resolveFile] maps a scene `file` to a URL (dropped files)
+   */
+  async useSceneText(text, baseUrl, label, resolveFile) {
+    const result = parseScene(text, { baseUrl });
+    const keep = this.scene ? ' — the previous scene keeps playing' : '';
+    if (!result.ok) {
+      this.problems.show(`${label} was not loaded${keep}`, result.problems);
+      return false;
+    }
+    const scene = result.scene;
+    if (resolveFile) {
+      const missing = [];
+      scene.objects.forEach((o, i) => {
+        const u = resolveFile(o.file);
+        if (u) o.url = u; else missing.push({ path: `[${i + 1}].file`, message: `"${o.file}" was not among the files you chose`, severity: /** @type {'error'} */ ('error') });
+      });
+      if (missing.length) {
+        this.problems.show(`${label} was not loaded${keep}`, missing);
+        return false;
+      }
+    }
+    let plan;
+    try {
+      plan = makeRenderPlan(scene, this.planSettings());
+    } catch (e) {
+      this.problems.show(`${label} could not be rendered${keep}`, [{ path: '', message: e.message, severity: 'error' }]);
+      return false;
+    }
+    try {
+      await this.session.setScene(scene, this.settings);
+    } catch (e) {
+      this.problems.show(`${label}: its audio could not be loaded${keep}`, [{ path: '', message: e.message, severity: 'error' }]);
+      return false;
+    }
+    const warnings = result.problems.filter((p) => p.severity === 'warning');
+    if (warnings.length) this.problems.show(`${label} loaded with warnings`, warnings); else this.problems.hide();
+    this.scene = scene;
+    this.sceneLabel = label;
+    this.plan = plan;
+    this.frame = undefined;
+    const r = scene.room;
+    this.pose = constrainPose({ x: r.listenerStart.x, y: r.listenerStart.y, z: r.listenerStart.z, yaw: r.listenerYaw * DEG, pitch: 0, roll: 0 }, r, this.allowOutside);
+    this.dirty = true;
+    return true;
+  }
+
+  /** @param {File[]} files */
+  async loadSceneFiles(files) {
+    const { json, audio } = splitDropped(files);
+    if (json.length !== 1) {
+      this.problems.show('Choose one scene JSON file (with its audio files)', [{ path: '', message: `got ${json.length} JSON files`, severity: 'error' }]);
+      return false;
+    }
+    const urls = new Map();
+    const resolveFile = (file) => {
+      const f = matchDroppedFile(file, audio);
+      if (!f) return null;
+      if (!urls.has(f)) urls.set(f, URL.createObjectURL(/** @type {File} */ (f)));
+      return urls.get(f);
+    };
+    return this.useSceneText(await json[0].text(), this.doc.baseURI, json[0].name, resolveFile);
+  }
+
+  // ---- HRTF --------------------------------------------------------------------------------
+
+  /** @param {{label:string, url?:string, file?:File}} which */
+  async loadHrtf(which) {
+    const info = this.$('hrtf-info');
+    info.textContent = `Loading ${which.label}…`;
+    const res = await this.session.setHrtf(which);
+    if (!res.ok) {
+      const kept = this.session.hrtfMeta ? ` — still using ${this.session.hrtfMeta.title || 'the previous set'}` : '';
+      this.problems.show(`HRTF ${which.label} was not loaded${kept}`, [{ path: '', message: /** @type {any} */ (res).error, severity: 'error' }]);
+      info.textContent = this.describeHrtf();
+      return false;
+    }
+    info.textContent = this.describeHrtf();
+    this.dirty = true;
+    return true;
+  }
+
+  describeHrtf() {
+    const m = this.session.hrtfMeta;
+    if (!m) return 'No HRTF loaded.';
+    return `${m.title || m.source}${m.license ? ` — licence: ${m.license}` : ''}`;
+  }
+
+  // ---- settings ----------------------------------------------------------------------------
+
+  planSettings() {
+    const s = this.settings;
+    return { type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: s.nfc };
+  }
+
+  /** @param {UiSettings} s */
+  async applySettings(s) {
+    this.settings = s;
+    if (this.scene) {
+      try {
+        this.plan = makeRenderPlan(this.scene, this.planSettings());
+        this.frame = undefined;
+      } catch (e) {
+        this.problems.show('These settings cannot be rendered', [{ path: '', message: e.message, severity: 'error' }]);
+        return;
+      }
+    }
+    await this.session.setSettings(s);
+    this.dirty = true;
+  }
+
+  // ---- pose --------------------------------------------------------------------------------
+
+  /** The pose the audio hears: walking direction plus slider/tracker head offsets. */
+  headPose() {
+    const p = this.pose;
+    return {
+      ...p,
+      yaw: wrapAngle(p.yaw + this.head.azimuth * DEG),
+      pitch: -this.head.elevation * DEG, // sliders say "up positive"; our pitch is nose-down positive
+      roll: 0,
+    };
+  }
+
+  /** @param {Partial<Pose>} change */
+  movePose(change) {
+    if (!this.scene) return;
+    this.pose = constrainPose({ ...this.pose, ...change }, this.scene.room, this.allowOutside);
+    this.dirty = true;
+  }
+
+  // ---- controls ----------------------------------------------------------------------------
+
+  bindControls() {
+    const $ = this.$;
+    const sceneSel = $('scene-select');
+    for (const s of BUNDLED_SCENES) sceneSel.append(new Option(s.label, s.url));
+    sceneSel.addEventListener('change', () => this.loadSceneUrl(sceneSel.value, sceneSel.selectedOptions[0].textContent));
+    $('scene-file').addEventListener('change', (e) => { const f = [...e.target.files]; if (f.length) this.loadSceneFiles(f); e.target.value = ''; });
+    const hrtfSel = $('hrtf-select');
+    for (const h of BUNDLED_HRTFS) hrtfSel.append(new Option(h.label, h.id));
+    hrtfSel.addEventListener('change', () => this.loadHrtf(BUNDLED_HRTFS.find((h) => h.id === hrtfSel.value)));
+    $('hrtf-file').addEventListener('change', (e) => { const f = e.target.files[0]; if (f) this.loadHrtf({ label: f.name, file: f }); e.target.value = ''; });
+
+    const play = $('play-button');
+    play.addEventListener('click', async () => {
+      const playing = await this.session.toggle();
+      play.textContent = playing ? 'Pause' : 'Start';
+      play.setAttribute('aria-pressed', String(playing));
+      this.dirty = true;
+    });
+    const vol = $('volume');
+    vol.addEventListener('input', () => this.session.setVolume(Number(vol.value)));
+    this.session.setVolume(Number(vol.value));
+    for (const [id, key] of [['azimuth', 'azimuth'], ['elevation', 'elevation']]) {
+      const el = $(id);
+      const out = $(`${id}-out`);
+      el.addEventListener('input', () => { this.head[key] = Number(el.value); out.textContent = `${el.value}°`; this.dirty = true; });
+    }
+    $('outside-check').addEventListener('change', (e) => { this.allowOutside = e.target.checked; this.movePose({}); });
+
+    // Drag and drop anywhere: a scene JSON with its audio, or a SOFA file.
+    const body = this.doc.body;
+    body.addEventListener('dragover', (e) => e.preventDefault());
+    body.addEventListener('drop', (e) => {
+      e.preventDefault();
+      const files = [...(e.dataTransfer?.files || [])];
+      const sofa = files.find((f) => /\.sofa$/i.test(f.name));
+      if (sofa) this.loadHrtf({ label: sofa.name, file: sofa });
+      else if (files.length) this.loadSceneFiles(files);
+    });
+  }
+
+  bindCanvas() {
+    const el = this.canvas.canvas;
+    let dragging = false;
+    const local = (e) => { const r = el.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
+    el.addEventListener('pointerdown', (e) => {
+      const [px, py] = local(e);
+      if (!this.scene) return;
+      // A press on the head grabs it; a press elsewhere moves the listener there (touch friendly).
+      dragging = true;
+      el.setPointerCapture(e.pointerId);
+      if (!this.canvas.isOnListener(this.pose, px, py)) {
+        const [x, y] = this.canvas.toRoom(px, py);
+        this.movePose({ x, y });
+      }
+    });
+    el.addEventListener('pointermove', (e) => {
+      const [px, py] = local(e);
+      if (dragging) {
+        const [x, y] = this.canvas.toRoom(px, py);
+        this.movePose({ x, y });
+      } else if (this.plan) {
+        const h = this.canvas.speakerAt(this.canvasModel(), px, py);
+        if (h !== this.hover) { this.hover = h; this.dirty = true; }
+      }
+    });
+    const end = () => { dragging = false; };
+    el.addEventListener('pointerup', end);
+    el.addEventListener('pointercancel', end);
+    el.addEventListener('pointerleave', () => { if (this.hover !== -1) { this.hover = -1; this.dirty = true; } });
+    new ResizeObserver(() => { this.canvas.resize(); this.dirty = true; }).observe(el);
+  }
+
+  bindKeyboard() {
+    const map = { ArrowUp: ['forward', 1], ArrowDown: ['forward', -1], ArrowLeft: ['turn', 1], ArrowRight: ['turn', -1] };
+    const held = new Set();
+    const update = () => {
+      this.keys.forward = (held.has('ArrowUp') ? 1 : 0) - (held.has('ArrowDown') ? 1 : 0);
+      this.keys.turn = (held.has('ArrowLeft') ? 1 : 0) - (held.has('ArrowRight') ? 1 : 0);
+    };
+    const target = this.doc.defaultView;
+    target.addEventListener('keydown', (e) => {
+      const tag = /** @type {HTMLElement} */ (e.target).tagName;
+      if (!map[e.key] || tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA') return;
+      e.preventDefault();
+      held.add(e.key);
+      update();
+    });
+    target.addEventListener('keyup', (e) => { if (held.delete(e.key)) update(); });
+    target.addEventListener('blur', () => { held.clear(); update(); });
+  }
+
+  // ---- frame loop --------------------------------------------------------------------------
+
+  canvasModel() {
+    const plan = this.plan;
+    const frame = this.frame;
+    const speakers = plan ? plan.speakers.map((s) => ({ name: s.name, position: s.position, facing: s.facing, isArray: s.id.includes('.s') })) : [];
+    const images = [];
+    if (plan && frame) {
+      plan.paths.forEach((p, i) => { if (p.order > 0) images.push({ x: p.position.x, y: p.position.y, gain: frame.gain[i] }); });
+    }
+    return { room: this.scene?.room || { width: 1, length: 1, height: 1 }, speakers, images, pose: this.headPose(), hover: this.hover };
+  }
+
+  loop() {
+    const win = this.doc.defaultView;
+    let last = win.performance.now();
+    const tick = (now) => {
+      const dt = Math.min(0.1, (now - last) / 1000);
+      last = now;
+      if ((this.keys.forward || this.keys.turn) && this.scene) {
+        this.pose = constrainPose(stepPose(this.pose, this.keys, dt), this.scene.room, this.allowOutside);
+        this.dirty = true;
+      }
+      if (this.dirty && this.plan) {
+        const pose = this.headPose();
+        this.frame = computeFrame(this.plan, pose, this.frame);
+        this.session.setPose(pose, this.trackerR);
+        this.canvas.draw(this.canvasModel());
+        this.dirty = false;
+      }
+      this.session.tick();
+      this.status.update(this);
+      win.requestAnimationFrame(tick);
+    };
+    win.requestAnimationFrame(tick);
+  }
+}

@@ -1,0 +1,30 @@
+// One status line: audio state, rate, load, graph size, settings. Updated at most 4 times a second
+// and always the same number of lines, so the page does not shift while playing.
+
+export class StatusLine {
+  /** @param {HTMLElement} el */
+  constructor(el) {
+    this.el = el;
+    this.last = 0;
+    this.text = '';
+  }
+
+  /** @param {any} app the App (duck-typed to keep this module free of the controller) */
+  update(app) {
+    const now = globalThis.performance?.now() ?? Date.now();
+    if (now - this.last < 250) return;
+    this.last = now;
+    const s = app.session.status();
+    const plan = app.plan;
+    const p = app.headPose();
+    const audio = s.error ? `audio unavailable: ${s.error}` : `audio ${s.state}${s.sampleRate ? ` @ ${s.sampleRate} Hz` : ''}`;
+    const load = s.load != null ? `, load ${(100 * s.load).toFixed(0)} %` : '';
+    const underruns = s.underruns != null ? `, underruns ${s.underruns}` : '';
+    const graph = plan ? `${plan.speakers.length} speakers, ${plan.paths.length} paths, ${s.nodes ?? plan.counts.total} nodes` : 'no scene';
+    const set = app.settings;
+    const line1 = `${audio}${load}${underruns} — ${graph}`;
+    const line2 = `${set.type} N=${set.order}, images ${set.imageOrder}, ${set.decoder}${set.maxRE ? ' max-rE' : ''}${set.nfc ? ', NFC' : ''} — listener (${p.x.toFixed(2)}, ${p.y.toFixed(2)}) m, heading ${(p.yaw * 180 / Math.PI).toFixed(0)}°`;
+    const text = `${line1}\n${line2}`;
+    if (text !== this.text) { this.text = text; this.el.textContent = text; }
+  }
+}
