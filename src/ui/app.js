@@ -31,6 +31,7 @@ export class App {
     /** @type {import('../scene/types.js').Scene|null} */
     this.scene = null;
     this.sceneLabel = '';
+    this.sceneUrl = '';
     /** @type {import('../acoustics/types.js').RenderPlan|null} */
     this.plan = null;
     /** @type {import('../acoustics/types.js').FrameParams|undefined} */
@@ -124,12 +125,29 @@ export class App {
     if (warnings.length) this.problems.show(`${label} loaded with warnings`, warnings); else this.problems.hide();
     this.scene = scene;
     this.sceneLabel = label;
+    this.sceneUrl = baseUrl;
+    this.showSceneChoice(baseUrl, label);
     this.plan = plan;
     this.frame = undefined;
     const r = scene.room;
     this.pose = constrainPose({ x: r.listenerStart.x, y: r.listenerStart.y, z: r.listenerStart.z, yaw: r.listenerYaw * DEG, pitch: 0, roll: 0 }, r, this.allowOutside);
     this.dirty = true;
     return true;
+  }
+
+  /**
+   * Keeps the scene dropdown truthful: the bundled entry, or a "custom" entry for anything else.
+   * @param {string} url @param {string} label
+   */
+  showSceneChoice(url, label) {
+    const sel = this.$('scene-select');
+    const bundled = [...sel.options].find((o) => o.value && new URL(o.value, this.doc.baseURI).href === url);
+    [...sel.options].filter((o) => o.dataset.custom).forEach((o) => o.remove());
+    if (bundled) { sel.value = bundled.value; return; }
+    const opt = new Option(`Custom: ${label}`, '');
+    opt.dataset.custom = '1';
+    sel.append(opt);
+    sel.value = '';
   }
 
   /** @param {File[]} files */
@@ -222,7 +240,11 @@ export class App {
     const $ = this.$;
     const sceneSel = $('scene-select');
     for (const s of BUNDLED_SCENES) sceneSel.append(new Option(s.label, s.url));
-    sceneSel.addEventListener('change', () => this.loadSceneUrl(sceneSel.value, sceneSel.selectedOptions[0].textContent));
+    sceneSel.addEventListener('change', async () => {
+      if (!sceneSel.value) return;
+      const ok = await this.loadSceneUrl(sceneSel.value, sceneSel.selectedOptions[0].textContent);
+      if (!ok && this.scene) this.showSceneChoice(this.sceneUrl, this.sceneLabel);
+    });
     $('scene-file').addEventListener('change', (e) => { const f = [...e.target.files]; if (f.length) this.loadSceneFiles(f); e.target.value = ''; });
     const hrtfSel = $('hrtf-select');
     for (const h of BUNDLED_HRTFS) hrtfSel.append(new Option(h.label, h.id));
