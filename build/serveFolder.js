@@ -16,6 +16,7 @@ const TYPES = {
 export function serveFolder(folder, prefix) {
   let root = process.cwd();
   let outDir = 'dist';
+  let building = false;
   /** @param {any} server */
   const middleware = (server) => {
     server.middlewares.use((req, res, next) => {
@@ -34,10 +35,16 @@ export function serveFolder(folder, prefix) {
   };
   return {
     name: `serve-folder:${folder}`,
-    configResolved(config) { root = config.root; outDir = config.build.outDir; },
+    configResolved(config) {
+      root = config.root;
+      outDir = config.build.outDir;
+      // Vitest's browser mode runs closeBundle too, with a placeholder outDir: copy on real builds only.
+      building = config.command === 'build' && !process.env.VITEST;
+    },
     configureServer: middleware,
     configurePreviewServer: middleware,
     closeBundle() {
+      if (!building) return;
       const src = resolve(root, folder);
       if (existsSync(src)) cpSync(src, resolve(root, outDir, prefix.replace(/^\/|\/$/g, '')), { recursive: true });
     },
