@@ -38,8 +38,8 @@ export function serveFolder(folder, prefix) {
     configResolved(config) {
       root = config.root;
       outDir = config.build.outDir;
-      // Vitest's browser mode runs closeBundle too, with a placeholder outDir: copy on real builds only.
-      building = config.command === 'build' && !process.env.VITEST;
+      // Vitest's dev servers run closeBundle too, with a placeholder outDir: copy on builds only.
+      building = config.command === 'build';
     },
     configureServer: middleware,
     configurePreviewServer: middleware,
