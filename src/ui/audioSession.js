@@ -3,7 +3,7 @@
 import { WalkEngine } from '../audio/engine.js';
 import { loadWorklets } from '../audio/worklets/loadWorklets.js';
 import { makeRenderPlan } from '../plan/renderPlan.js';
-import { designDecoder } from '../hrtf/design.js';
+import { designDecoderAsync } from '../hrtf/designAsync.js';
 import { loadHrtfFromBytes } from '../hrtf/loadHrtf.js';
 import { unpackHrirSet, isPackedHrir } from '../hrtf/packed.js';
 import { LevelMeter } from './levelMeter.js';
@@ -32,10 +32,12 @@ export class AudioSession {
     this.error = '';
     /** @type {Map<string, Promise<AudioBuffer>>} decoded files by URL, shared between scenes */
     this.buffers = new Map();
-    /** @type {Map<string, import('../hrtf/types.js').DecoderFilters>} */
+    /** @type {Map<string, Promise<import('../hrtf/types.js').DecoderFilters>>} */
     this.decoders = new Map();
     /** @type {LevelMeter|null} */
     this.meter = null;
+    /** @type {UiSettings|null} */
+    this.applied = null;
     this.pose = null;
     this.trackerR = null;
   }
@@ -78,26 +80,34 @@ export class AudioSession {
     } catch (e) {
       return { ok: false, error: e.message };
     }
-    const previous = this.hrirSet;
+    const previous = { set: this.hrirSet, decoders: this.decoders };
     this.hrirSet = set;
-    this.decoders.clear();
+    this.decoders = new Map();
     try {
-      if (this.engine) this.engine.setDecoder(this.decoderFor(this.settings));
+      // Design before switching: a set that cannot be decoded leaves the old one playing.
+      const want = this.applied || this.settings;
+      const filters = want ? await this.decoderFor(want) : null;
+      if (this.engine && filters) this.engine.setDecoder(filters);
     } catch (e) {
-      this.hrirSet = previous;
-      this.decoders.clear();
+      this.hrirSet = previous.set;
+      this.decoders = previous.decoders;
       return { ok: false, error: `the decoder could not be designed from this HRTF: ${e.message}` };
     }
     this.hrtfMeta = set.meta;
     return { ok: true };
   }
 
-  /** @param {UiSettings} s */
+  /**
+   * Decoder filters for these settings and the current HRTF (designed in a worker, cached).
+   * @param {UiSettings} s
+   * @returns {Promise<import('../hrtf/types.js').DecoderFilters>}
+   */
   decoderFor(s) {
     const key = `${s.type}/${s.order}/${s.decoder}/${s.maxRE}`;
     let d = this.decoders.get(key);
     if (!d) {
-      d = designDecoder(this.hrirSet, { type: s.type, order: s.order, method: s.decoder, maxRE: s.maxRE });
+      d = designDecoderAsync(this.hrirSet, { type: s.type, order: s.order, method: s.decoder, maxRE: s.maxRE });
+      d.catch(() => this.decoders.delete(key));
       this.decoders.set(key, d);
     }
     return d;
@@ -116,7 +126,7 @@ export class AudioSession {
     if (!this.hrirSet) throw new Error('no HRTF is loaded');
     const plan = makeRenderPlan(scene, planSettings(settings));
     const buffers = await Promise.all(plan.buffers.map((b) => this.decode(ctx, b.url)));
-    const decoder = this.decoderFor(settings);
+    const decoder = await this.decoderFor(settings);
     const engine = new WalkEngine(ctx, {
       plan, buffers, decoder, refRadius: this.hrirSet.radius, AudioWorkletNode: globalThis.AudioWorkletNode,
       destination: this.meter.input, volume: 0, pose: this.pose || undefined,
@@ -127,6 +137,8 @@ export class AudioSession {
     this.engine = engine;
     this.scene = scene;
     this.settings = settings;
+    /** what the engine was built with: setSettings compares against it */
+    this.applied = settings;
     if (old) {
       old.fadeTime = SCENE_FADE;
       old.setVolume(0);
@@ -146,20 +158,27 @@ export class AudioSession {
     return p;
   }
 
-  /** @param {UiSettings} s */
+  /**
+   * Applies new settings to the playing engine, rebuilding only what they change. Rapid changes
+   * collapse: a request overtaken by a newer one while its decoder was designed does nothing.
+   * @param {UiSettings} s
+   */
   async setSettings(s) {
-    const prev = this.settings;
     this.settings = s;
-    if (!this.engine || !this.scene || !prev) return;
+    if (!this.engine || !this.scene) return;
+    const engine = this.engine;
+    const layoutChanges = (a) => a.type !== s.type || a.order !== s.order;
+    const decoder = await this.decoderFor(s);
+    if (engine !== this.engine || s !== this.settings) return;
+    const had = this.applied;
     const plan = makeRenderPlan(this.scene, planSettings(s));
-    const layout = s.type !== prev.type || s.order !== prev.order;
-    const filters = s.decoder !== prev.decoder || s.maxRE !== prev.maxRE;
-    if (layout) this.engine.setPlan(plan, { decoder: this.decoderFor(s) });
+    if (layoutChanges(had)) engine.setPlan(plan, { decoder });
     else {
-      if (s.imageOrder !== prev.imageOrder || s.nfc !== prev.nfc) this.engine.setPlan(plan);
-      if (filters) this.engine.setDecoder(this.decoderFor(s));
+      if (s.imageOrder !== had.imageOrder || s.nfc !== had.nfc) engine.setPlan(plan);
+      if (s.decoder !== had.decoder || s.maxRE !== had.maxRE) engine.setDecoder(decoder);
     }
-    this.engine.tick();
+    this.applied = s;
+    engine.tick();
   }
 
   // ---- per frame ----------------------------------------------------------------------------

@@ -74,7 +74,7 @@ export function bindRenderControls(app) {
       poll = setInterval(() => { if (offline) progress.value = Math.min(1, offline.currentTime / duration); }, 100);
       const out = await renderWalk({
         OfflineAudioContext: Tracked, AudioWorkletNode: globalThis.AudioWorkletNode, sampleRate: live.sampleRate,
-        plan, decoder: session.decoderFor(app.settings), refRadius: session.hrirSet.radius, volume: session.volume,
+        plan, decoder: await session.decoderFor(app.settings), refRadius: session.hrirSet.radius, volume: session.volume,
         poses, duration, prepare: (ctx) => loadWorklets(ctx),
         loadBuffers: () => Promise.all(plan.buffers.map((b) => session.decode(live, b.url))),
       });
