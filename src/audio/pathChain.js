@@ -1,0 +1,111 @@
+// The signal chain of one propagation path (direct sound or image source):
+// delay (eq. 7, Doppler from its ramps) -> gain (eqs. 5, 6) -> reflection low-pass -> NFC ->
+// one encoder gain per Ambisonics channel, summed on the encoder buses.
+import { SmoothParam } from './smoothParam.js';
+
+// Web Audio's biquad Q for low-pass is in dB: -3.01 dB is Q = 1/sqrt(2), Butterworth, so the
+// wall absorption never adds a resonant bump at the cut-off.
+const BUTTERWORTH_Q_DB = 20 * Math.log10(Math.SQRT1_2);
+
+export class PathChain {
+  /**
+   * @param {BaseAudioContext} ctx
+   * @param {import('./nodeRegistry.js').NodeRegistry} registry
+   * @param {import('../acoustics/types.js').PathPlan} path
+   * @param {{maxDelay:number, degrees:ArrayLike<number>, buses:AudioNode[],
+   *   createNfc?: ((maxDegree:number) => AudioWorkletNode)|null}} options
+   *   degrees: degree of each channel; createNfc: needed only when path.nfc
+   */
+  constructor(ctx, registry, path, { maxDelay, degrees, buses, createNfc = null }) {
+    this.registry = registry;
+    this.path = path;
+    this.degrees = degrees;
+    this.maxDelay = maxDelay;
+    /** @type {AudioNode[]} */
+    this.nodes = [];
+    const add = (kind, node) => { this.nodes.push(registry.add(kind, node)); return node; };
+
+    const delay = add('delays', ctx.createDelay(maxDelay));
+    this.input = delay;
+    this.delay = new SmoothParam(delay.delayTime, 0, { min: 0, max: maxDelay });
+    const gain = add('pathGains', ctx.createGain());
+    this.gain = new SmoothParam(gain.gain, 0);
+    delay.connect(gain);
+    /** @type {AudioNode} */
+    let last = gain;
+    if (path.order > 0 && path.lowpassHz != null) {
+      const lowpass = add('lowpasses', ctx.createBiquadFilter());
+      lowpass.type = 'lowpass';
+      // Static per path: set once, before anything is heard.
+      new SmoothParam(lowpass.frequency, path.lowpassHz, { min: 10, max: ctx.sampleRate / 2 });
+      new SmoothParam(lowpass.Q, BUTTERWORTH_Q_DB);
+      last.connect(lowpass);
+      last = lowpass;
+    }
+    /** @type {SmoothParam|null} */
+    this.nfcDistance = null;
+    let nfc = null;
+    if (path.nfc) {
+      if (!createNfc) throw new Error(`PathChain: path ${path.id} asks for NFC but no NFC node factory was given`);
+      const maxDegree = Math.max(0, ...Array.from(degrees));
+      nfc = add('nfc', createNfc(maxDegree));
+      this.nfcDistance = new SmoothParam(nfc.parameters.get('distance'), 1, { min: 1e-3 });
+      last.connect(nfc);
+    }
+    /** @type {SmoothParam[]} */
+    this.encoders = [];
+    for (let c = 0; c < degrees.length; c++) {
+      const enc = add('encoderGains', ctx.createGain());
+      this.encoders.push(new SmoothParam(enc.gain, 0));
+      if (nfc) nfc.connect(enc, degrees[c], 0);
+      else last.connect(enc);
+      enc.connect(buses[c]);
+    }
+  }
+
+  /**
+   * Ramp this path to one frame's numbers.
+   * @param {import('../acoustics/types.js').FrameParams} frame
+   * @param {number} i          this path's index in the frame
+   * @param {ArrayLike<number>} sh  basis functions at the path's direction, one per channel
+   * @param {number} time       s
+   * @param {number} duration   ramp length, s
+   */
+  update(frame, i, sh, time, duration) {
+    this.apply(frame, i, sh, (p, v) => p.rampTo(v, time, duration));
+  }
+
+  /**
+   * Jump straight to one frame's numbers: for a chain that is still silent (its set fades in),
+   * where a ramp from zero delay would be heard as a Doppler chirp.
+   * @param {import('../acoustics/types.js').FrameParams} frame
+   * @param {number} i
+   * @param {ArrayLike<number>} sh
+   * @param {number} time
+   */
+  prime(frame, i, sh, time) {
+    this.apply(frame, i, sh, (p, v) => p.jumpTo(v, time));
+  }
+
+  /**
+   * @param {import('../acoustics/types.js').FrameParams} frame
+   * @param {number} i
+   * @param {ArrayLike<number>} sh
+   * @param {(p:SmoothParam, v:number) => boolean} set
+   */
+  apply(frame, i, sh, set) {
+    set(this.delay, frame.delay[i]);
+    set(this.gain, frame.gain[i]);
+    if (this.nfcDistance) set(this.nfcDistance, frame.nfcDistance[i]);
+    const near = frame.nearField[i];
+    for (let c = 0; c < this.encoders.length; c++) {
+      set(this.encoders[c], this.degrees[c] > 0 ? sh[c] * near : sh[c]);
+    }
+  }
+
+  /** Disconnects and forgets every node; the feeding source is disconnected by the owner. */
+  dispose() {
+    this.registry.releaseAll(this.nodes);
+    this.nodes = [];
+  }
+}

@@ -1,0 +1,105 @@
+// All path chains of one render plan plus the encoder buses they sum on. The buses' gains are the
+// crossfade point when only the paths change (image order, NFC on/off): the rotator and decoder
+// stay, the old and the new set overlap for one fade and the old set is then disposed.
+import { PathChain } from './pathChain.js';
+import { SmoothParam } from './smoothParam.js';
+import { shBasis } from '../ambisonics/sh.js';
+import { channelDegrees } from '../ambisonics/channels.js';
+
+export class PathSet {
+  /**
+   * @param {BaseAudioContext} ctx
+   * @param {import('./nodeRegistry.js').NodeRegistry} registry
+   * @param {import('../acoustics/types.js').RenderPlan} plan
+   * @param {import('./sourceBank.js').SourceBank} sources
+   * @param {{initialGain:number, createNfc?: ((maxDegree:number) => AudioWorkletNode)|null}} options
+   */
+  constructor(ctx, registry, plan, sources, { initialGain, createNfc = null }) {
+    const { type, order } = plan.settings;
+    this.type = type;
+    this.order = order;
+    this.registry = registry;
+    this.sources = sources;
+    this.plan = plan;
+    this.degrees = channelDegrees(type, order);
+    if (this.degrees.length !== plan.channels) {
+      throw new RangeError(`PathSet: ${type} order ${order} has ${this.degrees.length} channels, the plan says ${plan.channels}`);
+    }
+    /** @type {GainNode[]} */
+    this.buses = [];
+    /** @type {SmoothParam[]} */
+    this.fades = [];
+    for (let c = 0; c < plan.channels; c++) {
+      const bus = registry.add('encoderBuses', ctx.createGain());
+      this.buses.push(bus);
+      this.fades.push(new SmoothParam(bus.gain, initialGain, { min: 0, max: 1 }));
+    }
+    this.chains = plan.paths.map((path) => {
+      const chain = new PathChain(ctx, registry, path, {
+        maxDelay: plan.maxDelay, degrees: this.degrees, buses: this.buses, createNfc,
+      });
+      const speaker = plan.speakers[path.speakerIndex];
+      sources.connect(speaker.bufferIndex, speaker.channel, chain.input);
+      return chain;
+    });
+    this.sh = new Float64Array(plan.channels);
+    /** @type {import('../acoustics/types.js').FrameParams|undefined} reused by the engine per tick */
+    this.frame = undefined;
+    /** @type {import('./rotator.js').Rotator|null} */
+    this.rotator = null;
+  }
+
+  /** @param {import('./rotator.js').Rotator} rotator */
+  connectTo(rotator) {
+    this.rotator = rotator;
+    this.buses.forEach((bus, c) => { for (const t of rotator.inputTargets(c)) bus.connect(t); });
+  }
+
+  /**
+   * @param {import('../acoustics/types.js').FrameParams} frame
+   * @param {number} time
+   * @param {number} duration  ramp length; 0 jumps (for a set that is still silent)
+   */
+  update(frame, time, duration) {
+    const { type, order, sh } = this;
+    for (let i = 0; i < this.chains.length; i++) {
+      const az = frame.azimuth[i], el = frame.elevation[i];
+      // A non-finite direction keeps the chain's last encoder gains rather than throwing mid-walk.
+      if (!Number.isFinite(az) || !Number.isFinite(el)) continue;
+      shBasis(type, order, az, el, sh);
+      if (duration > 0) this.chains[i].update(frame, i, sh, time, duration);
+      else this.chains[i].prime(frame, i, sh, time);
+    }
+  }
+
+  /**
+   * Longest delay of the last frame: a fresh delay line outputs silence until it has run that long.
+   * @returns {number} s
+   */
+  maxDelay() {
+    let m = 0;
+    const d = this.frame?.delay ?? [];
+    for (let i = 0; i < d.length; i++) if (d[i] > m) m = d[i];
+    return Math.min(m, this.plan.maxDelay);
+  }
+
+  /**
+   * @param {number} value  0..1
+   * @param {number} time
+   * @param {number} duration
+   */
+  fadeTo(value, time, duration) {
+    for (const f of this.fades) f.rampTo(value, time, duration);
+  }
+
+  dispose() {
+    this.chains.forEach((chain, i) => {
+      const speaker = this.plan.speakers[this.plan.paths[i].speakerIndex];
+      this.sources.disconnect(speaker.bufferIndex, speaker.channel, chain.input);
+      chain.dispose();
+    });
+    this.registry.releaseAll(this.buses);
+    this.chains = [];
+    this.buses = [];
+  }
+}
