@@ -32,6 +32,17 @@ describe('packed .hrir format', async () => {
     for (const set of [kemar, ku100]) expectSameSet(unpackHrirSet(packHrirSet(set)), set);
   });
 
+  it('directions exactly at azimuth ±180° and the poles survive packing (float32 rounds them outward)', () => {
+    const set = { ...kemar, azimuth: Float64Array.from(kemar.azimuth), elevation: Float64Array.from(kemar.elevation) };
+    set.azimuth[0] = Math.PI; set.elevation[0] = 0;
+    set.azimuth[1] = -Math.PI; set.elevation[1] = -Math.PI / 2;
+    set.azimuth[2] = 0; set.elevation[2] = Math.PI / 2;
+    const back = unpackHrirSet(packHrirSet(set));
+    expect(Math.fround(back.azimuth[0])).toBe(Math.fround(Math.PI));
+    expect(Math.fround(back.elevation[1])).toBe(Math.fround(-Math.PI / 2));
+    expect(Math.fround(back.elevation[2])).toBe(Math.fround(Math.PI / 2));
+  });
+
   it('the file size is the header plus float32 directions and IRs, and the magic is "WTHR"', () => {
     const bytes = packHrirSet(kemar);
     const json = new DataView(bytes.buffer).getUint32(8, true);

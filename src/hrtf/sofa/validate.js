@@ -30,11 +30,13 @@ export function validateHrirSet(set, name = 'HRTF') {
   if (!Number.isFinite(radius) || radius <= 0 || radius > MAX_RADIUS) fail(`measurement radius ${radius} m is not in (0, ${MAX_RADIUS}] m`);
   if (!(set.azimuth instanceof Float64Array) || set.azimuth.length !== count) fail('azimuth must be a Float64Array of one value per direction');
   if (!(set.elevation instanceof Float64Array) || set.elevation.length !== count) fail('elevation must be a Float64Array of one value per direction');
+  // Directions travel as float32 in packed files: float32(π) exceeds π by 9e-8, so allow 1e-6 rad.
+  const tol = 1e-6;
   for (let m = 0; m < count; m++) {
     const az = set.azimuth[m];
     const el = set.elevation[m];
-    if (!Number.isFinite(az) || az < -Math.PI - 1e-9 || az > Math.PI + 1e-9) fail(`direction ${m}: azimuth ${az} rad is not in [-π, π]`);
-    if (!Number.isFinite(el) || Math.abs(el) > Math.PI / 2 + 1e-9) fail(`direction ${m}: elevation ${el} rad is not in [-π/2, π/2]`);
+    if (!Number.isFinite(az) || az < -Math.PI - tol || az > Math.PI + tol) fail(`direction ${m}: azimuth ${az} rad is not in [-π, π]`);
+    if (!Number.isFinite(el) || Math.abs(el) > Math.PI / 2 + tol) fail(`direction ${m}: elevation ${el} rad is not in [-π/2, π/2]`);
   }
   checkEar(set.left, 'left', count, length, fail);
   checkEar(set.right, 'right', count, length, fail);
