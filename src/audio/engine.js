@@ -12,6 +12,7 @@ import { nfcFactory } from './nfcNode.js';
 import { computeFrame } from '../acoustics/frame.js';
 import { headRotation } from '../acoustics/pose.js';
 import { finitePose } from '../acoustics/poseGuard.js';
+import { isRotation } from '../headtracker/rotation.js';
 
 /** @typedef {import('../acoustics/types.js').RenderPlan} RenderPlan */
 /** @typedef {import('../acoustics/types.js').Pose} Pose */
@@ -56,6 +57,8 @@ export class WalkEngine {
     /** @type {Pose} */
     this.pose = finitePose(options.pose ?? start, finitePose(start, { x: 0, y: 0, z: 1.6, yaw: Math.PI / 2, pitch: 0, roll: 0 }));
     this.rotation = new Float64Array(9);
+    /** @type {Float64Array|null} */
+    this.headOverride = null;
     this.updateRotation();
 
     this.sources = new SourceBank(ctx, this.registry, plan.buffers, buffers);
@@ -93,6 +96,26 @@ export class WalkEngine {
     const changed = ['x', 'y', 'z', 'yaw', 'pitch', 'roll'].some((k) => next[k] !== this.pose[k]);
     if (!changed) return false;
     this.pose = next;
+    this.updateRotation();
+    this.wake();
+    return true;
+  }
+
+  /**
+   * Head orientation as a rotation matrix (a head tracker's quaternion never passes through Euler
+   * angles); null returns to the pose's yaw/pitch/roll. Only the rotator follows it: the paths'
+   * delays and gains depend on position alone.
+   * @param {ArrayLike<number>|null} R  R_head, row-major 3x3, orthonormal
+   * @returns {boolean} whether it was accepted (non-finite or non-orthonormal matrices are ignored)
+   */
+  setHeadRotation(R) {
+    if (R == null) {
+      if (!this.headOverride) return true;
+      this.headOverride = null;
+    } else {
+      if (!isRotation(R)) return false;
+      this.headOverride = Float64Array.from(R);
+    }
     this.updateRotation();
     this.wake();
     return true;
@@ -241,7 +264,7 @@ export class WalkEngine {
   }
 
   updateRotation() {
-    const R = headRotation(this.pose);
+    const R = this.headOverride || headRotation(this.pose);
     // The field turns opposite to the head: R_head transposed.
     for (let i = 0; i < 3; i++) for (let j = 0; j < 3; j++) this.rotation[i * 3 + j] = R[j * 3 + i];
   }
@@ -316,3 +339,4 @@ function checkTime(name, v, max) {
   if (typeof v !== 'number' || !(v > 0) || v > max) throw new RangeError(`${name} must be in (0, ${max}] s, got ${String(v)}`);
   return v;
 }
+

@@ -13,6 +13,7 @@ import { AudioSession } from './audioSession.js';
 import { StatusLine } from './statusLine.js';
 import { bindHeadTracker } from './trackerControls.js';
 import { bindRenderControls } from './renderControls.js';
+import { composeWithUi } from '../headtracker/orientation.js';
 
 const DEG = Math.PI / 180;
 
@@ -357,7 +358,8 @@ export class App {
       if (this.dirty && this.plan) {
         const pose = this.headPose();
         this.frame = computeFrame(this.plan, pose, this.frame);
-        this.session.setPose(pose, this.trackerR);
+        // A tracker turns the head relative to the walking direction, without Euler angles.
+        this.session.setPose(pose, this.trackerR ? composeWithUi(pose.yaw, pose.pitch, this.trackerR) : null);
         this.canvas.draw(this.canvasModel());
         this.dirty = false;
       }

@@ -39,7 +39,6 @@ export class AudioSession {
     /** @type {UiSettings|null} */
     this.applied = null;
     this.pose = null;
-    this.trackerR = null;
   }
 
   /** Creates the context on first use; returns null (and says why) when Web Audio is missing. */
@@ -185,15 +184,12 @@ export class AudioSession {
 
   /**
    * @param {import('../acoustics/types.js').Pose} pose
-   * @param {Float64Array|null} trackerR
+   * @param {Float64Array|null} headR  R_head from a tracker (already composed with the heading), or null
    */
-  setPose(pose, trackerR) {
+  setPose(pose, headR) {
     this.pose = pose;
-    this.trackerR = trackerR;
     if (!this.engine) return;
-    /** @type {any} */
-    const engine = this.engine;
-    if (trackerR && typeof engine.setHeadRotation === 'function') engine.setHeadRotation(trackerR);
+    this.engine.setHeadRotation(headR);
     this.engine.setPose(pose);
   }
 
