@@ -9,7 +9,7 @@ import { oggDecodedFrames } from './ogg-length.js';
  * @returns {Promise<AudioBuffer>}
  */
 export async function decodeAudioFile(ctx, bytes) {
-  const copy = bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength);
+  const copy = /** @type {ArrayBuffer} */ (bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength));
   const decoded = await ctx.decodeAudioData(copy);
   let frames = decoded.length;
   if (isOgg(bytes)) {
