@@ -236,7 +236,11 @@ export class AudioSession {
   }
 
   /** @returns {{left:number, right:number}} RMS after the decoder, for the test hook */
-  levels() { return this.meter ? this.meter.rms() : { left: 0, right: 0 }; }
+  levels() {
+    // A suspended context's analysers keep showing their last block: silence is the truth then.
+    if (!this.meter || !this.playing || this.ctx?.state !== 'running') return { left: 0, right: 0 };
+    return this.meter.rms();
+  }
 }
 
 /** @param {UiSettings} s */
