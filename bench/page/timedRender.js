@@ -1,0 +1,95 @@
+// One measured offline render. The render thread is suspended after its first quantum and before its
+// last one; at those two points the Node side reads the audio threads' CPU clocks (window.benchCpu),
+// so graph start-up and tear-down fall outside the measured span. In between, the context is
+// suspended at every control tick and `tick(t)` schedules the next parameter ramps, as the page's
+// animation loop would. Ticks run while rendering is suspended, so their time is measured and taken
+// out of the wall time: in a live context they run in parallel on the main thread.
+
+/**
+ * @typedef {object} RenderTiming
+ * @property {number} renderedSeconds  audio between the two probes
+ * @property {number} wallMs           wall time between the probes, tick handlers excluded
+ * @property {number} tickMs           main-thread time spent in tick(t)
+ * @property {number} ticks
+ * @property {number} quanta           128-frame quanta between the probes
+ * @property {boolean} peakOk          output is finite and not silent
+ */
+
+/**
+ * @param {OfflineAudioContext} ctx  graph built, sources started
+ * @param {{tick?: (t:number) => void, tickRate?: number, timeoutMs: number, label: string}} o
+ * @returns {Promise<RenderTiming>}
+ */
+export async function timedRender(ctx, o) {
+  const probe = /** @type {any} */ (globalThis).benchCpu ?? (async () => {});
+  const q = 128 / ctx.sampleRate;
+  const quanta = Math.floor(ctx.length / 128);
+  if (quanta < 8) throw new RangeError(`${o.label}: render too short (${quanta} quanta)`);
+  const first = 1, last = quanta - 1;
+  /** @type {Map<number, Set<string>>} */
+  const at = new Map();
+  const add = (qi, what) => { if (!at.has(qi)) at.set(qi, new Set()); at.get(qi).add(what); };
+  add(first, 'start');
+  add(last, 'end');
+  const tickRate = o.tickRate ?? 50;
+  if (o.tick) {
+    for (let k = 1; ; k++) {
+      const qi = Math.round(k / tickRate / q);
+      if (qi >= last) break;
+      if (qi > first) add(qi, 'tick');
+    }
+  }
+  let t0 = 0, t1 = 0, tickMs = 0, ticks = 0;
+  let failure = null;
+  for (const [qi, what] of at) {
+    ctx.suspend(qi * q).then(async () => {
+      try {
+        if (what.has('end')) { t1 = performance.now(); await probe('end'); }
+        if (what.has('tick')) {
+          const s = performance.now();
+          o.tick(qi * q);
+          tickMs += performance.now() - s;
+          ticks++;
+        }
+        if (what.has('start')) { await probe('start'); t0 = performance.now(); }
+      } catch (e) {
+        failure = failure ?? e;
+      }
+      return ctx.resume();
+    });
+  }
+  let timer;
+  const timeout = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`${o.label}: the offline render did not finish within ${Math.round(o.timeoutMs / 1000)} s (hang)`)), o.timeoutMs);
+  });
+  let rendered;
+  try {
+    rendered = await Promise.race([ctx.startRendering(), timeout]);
+  } finally {
+    clearTimeout(timer);
+  }
+  if (failure) throw failure;
+  // Ticks between the probes only: the start probe runs after a tick sharing its quantum.
+  return {
+    renderedSeconds: (last - first) * q,
+    wallMs: t1 - t0 - tickMs,
+    tickMs,
+    ticks,
+    quanta: last - first,
+    peakOk: outputLooksAlive(rendered),
+  };
+}
+
+/** @param {AudioBuffer} b */
+function outputLooksAlive(b) {
+  let peak = 0;
+  for (let c = 0; c < b.numberOfChannels; c++) {
+    const x = b.getChannelData(c);
+    for (let i = 0; i < x.length; i += 7) {
+      const v = Math.abs(x[i]);
+      if (!Number.isFinite(v)) return false;
+      if (v > peak) peak = v;
+    }
+  }
+  return peak > 1e-6;
+}
