@@ -1,7 +1,6 @@
 // Designs decoder filters off the main thread in a browser (src/hrtf/designWorker.js), and
 // directly where there is no Worker (Node, tests). Requests for the same set reuse the copy the
 // worker already holds.
-import { designDecoder } from './design.js';
 
 /** @type {Worker|null} */
 let worker = null;
@@ -35,12 +34,14 @@ function getWorker() {
 
 /**
  * @param {import('./types.js').HrirSet} hrirSet
- * @param {Parameters<typeof designDecoder>[1]} options
+ * @param {Parameters<typeof import('./design.js').designDecoder>[1]} options
  * @returns {Promise<import('./types.js').DecoderFilters>}
  */
 export function designDecoderAsync(hrirSet, options) {
   if (typeof Worker === 'undefined' || typeof window === 'undefined') {
-    return new Promise((resolve) => resolve(designDecoder(hrirSet, options)));
+    // Hidden from Vite: the page's bundle leaves the design code (and its t-designs) to the worker.
+    const designPath = './design.js';
+    return import(/* @vite-ignore */ designPath).then((m) => m.designDecoder(hrirSet, options));
   }
   let setId = setIds.get(hrirSet);
   if (!setId) { setId = nextId++; setIds.set(hrirSet, setId); }

@@ -95,7 +95,10 @@ export async function loadHrtfFromBytes(bytes, name = 'HRTF file') {
     if (data.length === 0) throw new HrtfError(`${name} is empty`);
     if (isPackedHrir(data)) return { ok: true, hrirSet: unpackHrirSet(data, name) };
     if (inBrowser()) return await parseSofaInWorker(data, name);
-    const { readSofa } = await import('./sofa/readSofa.js');
+    // Outside a browser only: the path is hidden from Vite so the page's bundle does not carry a
+    // second copy of h5wasm next to the worker's.
+    const readerPath = './sofa/readSofa.js';
+    const { readSofa } = await import(/* @vite-ignore */ readerPath);
     return { ok: true, hrirSet: await readSofa(data, { name }) };
   } catch (e) {
     return { ok: false, error: e instanceof HrtfError ? e : new HrtfError(`${name}: ${e && e.message}`) };
