@@ -64,7 +64,7 @@ export class BenchSession {
     const timeout = new Promise((resolve) => {
       timer = setTimeout(() => resolve({ ok: false, error: `${name}: no answer within ${Math.round(timeoutMs / 1000)} s`, hung: true }), timeoutMs);
     });
-    const run = this.page.evaluate(([n, a]) => /** @type {any} */ (window).bench[n](a), [name, arg])
+    const run = this.page.evaluate((/** @type {[string, any]} */ [n, a]) => /** @type {any} */ (window).bench[n](a), /** @type {[string, any]} */ ([name, arg]))
       .catch((e) => ({ ok: false, error: `${name}: ${e.message}` }));
     const r = await Promise.race([run, timeout]);
     clearTimeout(timer);
