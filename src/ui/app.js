@@ -33,6 +33,8 @@ export class App {
     this.scene = null;
     this.sceneLabel = '';
     this.sceneUrl = '';
+    /** @type {{label:string, url?:string, file?:File}|null} the HRTF in use */
+    this.hrtfChoice = null;
     /** @type {import('../acoustics/types.js').RenderPlan|null} */
     this.plan = null;
     /** @type {import('../acoustics/types.js').FrameParams|undefined} */
@@ -182,8 +184,25 @@ export class App {
       return false;
     }
     info.textContent = this.describeHrtf();
+    this.hrtfChoice = which;
+    this.showHrtfChoice(which);
     this.dirty = true;
     return true;
+  }
+
+  /**
+   * The HRTF dropdown names what is loaded: a bundled entry, or "Custom: file name".
+   * @param {{label:string, url?:string, file?:File}} which
+   */
+  showHrtfChoice(which) {
+    const sel = this.$('hrtf-select');
+    [...sel.options].filter((o) => o.dataset.custom).forEach((o) => o.remove());
+    const bundled = BUNDLED_HRTFS.find((h) => h.url === which.url);
+    if (bundled) { sel.value = bundled.id; return; }
+    const opt = new Option(`Custom: ${which.label}`, '');
+    opt.dataset.custom = '1';
+    sel.append(opt);
+    sel.value = '';
   }
 
   describeHrtf() {
@@ -249,7 +268,10 @@ export class App {
     $('scene-file').addEventListener('change', (e) => { const f = [...e.target.files]; if (f.length) this.loadSceneFiles(f); e.target.value = ''; });
     const hrtfSel = $('hrtf-select');
     for (const h of BUNDLED_HRTFS) hrtfSel.append(new Option(h.label, h.id));
-    hrtfSel.addEventListener('change', () => this.loadHrtf(BUNDLED_HRTFS.find((h) => h.id === hrtfSel.value)));
+    hrtfSel.addEventListener('change', async () => {
+      const which = BUNDLED_HRTFS.find((h) => h.id === hrtfSel.value);
+      if (which && !(await this.loadHrtf(which)) && this.hrtfChoice) this.showHrtfChoice(this.hrtfChoice);
+    });
     $('hrtf-file').addEventListener('change', (e) => { const f = e.target.files[0]; if (f) this.loadHrtf({ label: f.name, file: f }); e.target.value = ''; });
 
     const play = $('play-button');
