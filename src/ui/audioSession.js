@@ -121,7 +121,12 @@ export class AudioSession {
    */
   async setScene(scene, settings) {
     const ctx = await this.context();
-    if (!ctx) throw new Error(this.error);
+    if (!ctx) {
+      // No Web Audio: the scene can still be shown and walked; the status says why it is silent.
+      this.scene = scene;
+      this.settings = settings;
+      return;
+    }
     if (!this.hrirSet) throw new Error('no HRTF is loaded');
     const plan = makeRenderPlan(scene, planSettings(settings));
     const buffers = await Promise.all(plan.buffers.map((b) => this.decode(ctx, b.url)));
