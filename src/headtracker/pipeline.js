@@ -24,6 +24,8 @@ export function createPipeline(options = {}) {
   let ref = identity();
   /** @type {Float64Array | null} last corrected device rotation */
   let last = null;
+  /** the last raw device rotation, so a change of correction applies at once */
+  let lastRaw = null;
   let lastTime = 0;
 
   /** @returns {Float64Array} */
@@ -40,6 +42,7 @@ export function createPipeline(options = {}) {
      */
     process(R, timeMs) {
       if (!isRotation(R, 1e-4)) throw new RangeError('head tracker produced a matrix that is not a rotation');
+      lastRaw = Float64Array.from(R);
       last = correctDevice(R, correction);
       lastTime = timeMs;
       if (pendingRecentre) {
@@ -67,7 +70,20 @@ export function createPipeline(options = {}) {
      * A reference taken under other corrections would be meaningless: this clears the recentre.
      * @param {import('./orientation.js').DeviceCorrection} c
      */
-    setCorrection(c) { correction = { ...c }; ref = identity(); smoother?.reset(); },
+    /**
+     * New device correction (invert, flips). A still tracker sends nothing, so the last sample is
+     * corrected again and returned for the caller to emit (null before any sample).
+     * @param {import('./orientation.js').DeviceCorrection} c
+     * @returns {Float64Array | null}
+     */
+    setCorrection(c) {
+      correction = { ...c };
+      ref = identity();
+      smoother?.reset();
+      if (!lastRaw) return null;
+      last = correctDevice(lastRaw, correction);
+      return output();
+    },
     /** @param {import('./smoothing.js').SmootherOptions | false} s */
     setSmoothing(s) { smoother = s === false ? null : createSmoother(s); },
     /** Clears the sample history (source switched or unplugged) but keeps the reference. */

@@ -17,6 +17,9 @@ import { angleBetween, matrixToQuaternion, quaternionToMatrix, slerp } from './r
  * @property {number} [speedCutoff] Hz, low-pass on the speed estimate (default 25)
  */
 
+/** Samples closer than this (ms) belong to one tracker frame. */
+const SAME_INSTANT_MS = 1;
+
 /** @param {number} cutoff Hz @param {number} dt s @returns {number} first-order smoothing factor */
 function alpha(cutoff, dt) {
   const tau = 1 / (2 * Math.PI * cutoff);
@@ -53,6 +56,9 @@ export function createSmoother(options = {}) {
   let qPrevRaw = null;
   let tPrev = 0;
   let speed = 0;
+  /** state before the last sample, to redo it when a same-instant sample corrects it */
+  let before = null;
+  let lastTime = -Infinity;
 
   return {
     /**
@@ -63,11 +69,17 @@ export function createSmoother(options = {}) {
     update(R, timeMs) {
       if (!Number.isFinite(timeMs)) throw new RangeError(`smoothing needs a finite time in ms, got ${timeMs}`);
       const q = matrixToQuaternion(R);
+      // A tracker frame arrives as several messages within a millisecond (w, then x, y, z each
+      // commit on their own): the later ones complete the same instant, so they replace the
+      // previous sample instead of counting as a new, almost weightless step.
+      if (before && timeMs - lastTime < SAME_INSTANT_MS) ({ qHat, qPrevRaw, tPrev, speed } = before);
+      before = { qHat, qPrevRaw, tPrev, speed };
+      lastTime = timeMs;
       if (qHat === null) {
         qHat = q; qPrevRaw = q; tPrev = timeMs;
         return quaternionToMatrix(qHat);
       }
-      // Two messages can share a timestamp (one MIDI packet); a floor keeps the rates finite.
+      // A floor keeps the rates finite should two instants still be this close.
       const dt = Math.max(timeMs - tPrev, 0.1) / 1000;
       tPrev = timeMs;
       const rawSpeed = angleBetween(qPrevRaw, q) / dt;
@@ -77,6 +89,6 @@ export function createSmoother(options = {}) {
       return quaternionToMatrix(qHat);
     },
     /** Forget the state: the next sample passes through unchanged (after a recentre or a source switch). */
-    reset() { qHat = null; qPrevRaw = null; speed = 0; },
+    reset() { qHat = null; qPrevRaw = null; speed = 0; before = null; lastTime = -Infinity; },
   };
 }

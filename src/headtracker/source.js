@@ -122,7 +122,10 @@ export function createHeadSource(options = {}) {
       if (R) emitOrientation(active, R, performance.now());
     },
     /** @param {import('./orientation.js').DeviceCorrection} c applies to the MIDI tracker */
-    setCorrection(c) { pipelines.midi.setCorrection(c); },
+    setCorrection(c) {
+      const R = pipelines.midi.setCorrection(c);
+      if (R && active === 'midi') emitOrientation('midi', R, performance.now());
+    },
     /** @param {import('./smoothing.js').SmootherOptions | false} s */
     setSmoothing(s) { pipelines.midi.setSmoothing(s); pipelines.phone.setSmoothing(s); },
     /** The MIDI tracker (inputs(), select(name), setScheme, setChannel); created on first use. */

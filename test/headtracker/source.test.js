@@ -61,6 +61,17 @@ describe('head-tracking source selector', () => {
     expect(azimuthDeg(mtv(R, [1, 0, 0]))).toBeCloseTo(-90, 10);
   });
 
+  it('ticking "invert" applies at once, without waiting for the (still) tracker to send again', async () => {
+    const { src, fake, log } = make();
+    await src.select('midi');
+    for (const [cc, val] of pair(0, 12288)) fake.controlChange('MrHeadTracker', 1, cc, val); // yaw +90°
+    const before = log.orientation.length;
+    src.setCorrection({ invert: true });
+    expect(log.orientation.length).toBe(before + 1);
+    // Inverted, the same message means the head turned the other way: yaw -90°.
+    expect(log.orientation.at(-1).yaw / DEG).toBeCloseTo(-90, 6);
+  });
+
   it('recentre makes the current head direction straight ahead', async () => {
     const { src, fake, log } = make();
     await src.select('midi');
