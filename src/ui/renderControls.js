@@ -81,7 +81,7 @@ export function bindRenderControls(app) {
       const wav = encodeWav([out.left, out.right], out.sampleRate, { format: 'pcm24' });
       const a = app.doc.createElement('a');
       a.href = URL.createObjectURL(new Blob([/** @type {any} */ (wav)], { type: 'audio/wav' }));
-      a.download = `walkthrough-${app.sceneLabel.replace(/[^\w.-]+/g, '_')}.wav`;
+      a.download = `walkthrough-${app.sceneLabel.replace(/\.json$/i, '').replace(/[^\w.-]+/g, '_')}.wav`;
       a.click();
       setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
       progress.value = 1;
