@@ -116,6 +116,11 @@ function markdown(rows, set, nH) {
     `*horizontal*: the ${nH} directions at elevation 0. 2D and mixed decoders are horizontal formats:`,
     'read their sphere columns as what happens to elevated sources.',
     '',
+    'Decoders as `designDecoder` builds them by default (docs/decoders.md): MagLS with a 1024-point FFT',
+    'and the cut-on max(N·c/(2π·8.75 cm), 2 kHz); max-rE dual band (basic below the same frequency,',
+    'max-rE above); mixed = the 2D decoder of order N on the horizon plus a fitted first-order height',
+    'channel.',
+    '',
     '| type | N | channels | method | maxRE | ILD sphere | ITD sphere | LSD sphere | ILD horiz. | ITD horiz. | LSD horiz. |',
     '|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|',
   ];

@@ -7,6 +7,8 @@ import { maxReChannelWeights } from '../ambisonics/maxre.js';
 import { checkHrirSet } from './decoder/check-hrir-set.js';
 import { designVls } from './decoder/vls.js';
 import { designMagLs } from './decoder/magls.js';
+import { designMixed } from './decoder/mixed.js';
+import { applyDualBandWeights, maxReCrossoverHz } from './decoder/maxre-crossover.js';
 
 /**
  * @typedef {object} DesignOptions
@@ -15,6 +17,8 @@ import { designMagLs } from './decoder/magls.js';
  * @property {'vls'|'magls'} method
  * @property {boolean} maxRE
  * @property {'amplitude'|'energy'} [maxRENormalization]  default 'amplitude' (a_0 = 1)
+ * @property {number} [maxRECrossoverHz]  max-rE only above this (dual band); default
+ *   maxReCrossoverHz(order) = max(N c / (2 pi r), 2 kHz); 0 = full band
  * @property {number} [fftSize]         magls only
  * @property {number} [regularization]  magls only
  * @property {number} [cutOnHz]         magls only
@@ -35,22 +39,25 @@ export function designDecoder(hrirSet, options) {
     throw new RangeError(`decoder method must be 'vls' or 'magls', got ${JSON.stringify(method)}`);
   }
   if (typeof maxRE !== 'boolean') throw new TypeError(`maxRE must be a boolean, got ${JSON.stringify(maxRE)}`);
+  const crossover = options.maxRECrossoverHz;
+  if (crossover !== undefined && !(typeof crossover === 'number' && crossover >= 0)) {
+    throw new RangeError(`maxRECrossoverHz must be a number >= 0 (0: full band), got ${JSON.stringify(crossover)}`);
+  }
   checkHrirSet(hrirSet);
-  const f = method === 'vls' ? designVls(hrirSet, type, order) : designMagLs(hrirSet, type, order, options);
-  // max-rE is the diag{a_N} of paper eq. (2), applied to the channels before the filters.
-  const a = maxRE ? maxReChannelWeights(type, order, { normalization: options.maxRENormalization ?? 'amplitude' }) : null;
-  const scale = (/** @type {Float64Array} */ h, /** @type {number} */ i) => {
-    const out = new Float32Array(h.length);
-    const g = a ? a[i] : 1;
-    for (let t = 0; t < h.length; t++) out[t] = g * h[t];
-    return out;
-  };
+  const f = type === 'mixed' ? designMixed(hrirSet, order, method, options)
+    : method === 'vls' ? designVls(hrirSet, type, order) : designMagLs(hrirSet, type, order, options);
+  // max-rE is the diag{a_N} of paper eq. (2), applied to the channels' filters above the crossover.
+  const weighted = maxRE
+    ? applyDualBandWeights(f, maxReChannelWeights(type, order, { normalization: options.maxRENormalization ?? 'amplitude' }),
+      hrirSet.sampleRate, crossover ?? maxReCrossoverHz(order))
+    : f;
+  const toFloat32 = (/** @type {Float64Array} */ h) => Float32Array.from(h);
   return {
     type, order, channels,
     sampleRate: hrirSet.sampleRate,
-    length: f.length,
-    left: f.left.map(scale),
-    right: f.right.map(scale),
+    length: weighted.length,
+    left: weighted.left.map(toFloat32),
+    right: weighted.right.map(toFloat32),
     method, maxRE,
   };
 }

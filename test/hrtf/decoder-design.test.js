@@ -159,9 +159,9 @@ describe('decoder design: accuracy on a spherical-head-like model', () => {
 
 describe('decoder design: MagLS keeps the bulk delay', () => {
   it('puts the filters where the HRIRs are, even with a magnitude-only fit at every frequency', () => {
-    // Order 0 has f_c = 0: without restoring the common delay the filter would be zero-phase,
+    // Cut-on 0: magnitude fit at every frequency. Without restoring the common delay the filter would be zero-phase,
     // centred on t = 0 and wrapped to the end of the buffer.
-    const f = designDecoder(set, { type: '3D', order: 0, method: 'magls', maxRE: false });
+    const f = designDecoder(set, { type: '3D', order: 0, method: 'magls', maxRE: false, cutOnHz: 0 });
     for (const h of [f.left[0], f.right[0]]) {
       let e = 0, et = 0, tail = 0;
       h.forEach((v, t) => { e += v * v; et += t * v * v; if (t >= (3 * N_TAPS) / 4) tail += v * v; });
@@ -188,14 +188,46 @@ describe('decoder design: ears and max-rE', () => {
     }
   });
 
-  it('max-rE scales channel i by a_n(i) (paper eq. (2))', () => {
+  it('full-band max-rE (crossover 0) scales channel i by a_n(i) (paper eq. (2))', () => {
     for (const [type, order] of [['3D', 3], ['2D', 5], ['mixed', 3]]) {
       for (const normalization of /** @type {const} */ (['amplitude', 'energy'])) {
         const plain = designDecoder(set, { type, order, method: 'magls', maxRE: false });
-        const tapered = designDecoder(set, { type, order, method: 'magls', maxRE: true, maxRENormalization: normalization });
+        const tapered = designDecoder(set, { type, order, method: 'magls', maxRE: true, maxRENormalization: normalization, maxRECrossoverHz: 0 });
         const a = maxReChannelWeights(type, order, { normalization });
         for (let i = 0; i < plain.channels; i++) {
           for (let t = 0; t < N_TAPS; t++) expect(tapered.right[i][t]).toBeCloseTo(a[i] * plain.right[i][t], 6);
+        }
+      }
+    }
+  });
+
+  it('dual-band max-rE leaves the spectrum below the crossover and scales it by a_n(i) above', () => {
+    // Complex DFT of the filters, written out here; compare tapered with plain bin by bin.
+    const n = 256;
+    /** @param {ArrayLike<number>} x @param {number} k */
+    const dft = (x, k) => {
+      let re = 0, im = 0;
+      for (let t = 0; t < x.length; t++) { re += x[t] * Math.cos((2 * Math.PI * k * t) / n); im -= x[t] * Math.sin((2 * Math.PI * k * t) / n); }
+      return [re, im];
+    };
+    const crossover = 3000;
+    for (const [type, order] of [['3D', 3], ['mixed', 4]]) {
+      for (const method of /** @type {const} */ (['vls', 'magls'])) {
+        const plain = designDecoder(set, { type, order, method, maxRE: false });
+        const tapered = designDecoder(set, { type, order, method, maxRE: true, maxRECrossoverHz: crossover });
+        const a = maxReChannelWeights(type, order);
+        for (let i = 0; i < plain.channels; i++) {
+          let peak = 0;
+          for (let k = 0; k <= n / 2; k++) peak = Math.max(peak, Math.hypot(...dft(plain.left[i], k)));
+          for (let k = 0; k <= n / 2; k++) {
+            const f = (k * FS) / n;
+            // One octave of transition centred on the crossover; leave a margin either side.
+            const g = f < crossover / 2 ? 1 : f > 2 * crossover ? a[i] : null;
+            if (g === null) continue;
+            const [pr, pi] = dft(plain.left[i], k), [tr, ti] = dft(tapered.left[i], k);
+            const label = `${type} ${method} channel ${i} at ${f.toFixed(0)} Hz (a = ${a[i].toFixed(3)})`;
+            expect(Math.hypot(tr - g * pr, ti - g * pi) / peak, label).toBeLessThan(0.05);
+          }
         }
       }
     }
@@ -212,5 +244,7 @@ describe('decoder design: bad input', () => {
     expect(() => designDecoder(set, { type: '3D', order: 1, method: 'magls', maxRE: false, fftSize: 48 })).toThrow(/power of two/);
     expect(() => designDecoder(set, { type: '3D', order: 1, method: 'magls', maxRE: false, regularization: -1 })).toThrow(/regularization/);
     expect(() => designDecoder(set, { type: '3D', order: 1, method: 'magls', maxRE: false, cutOnHz: NaN })).toThrow(/cutOnHz/);
+    expect(() => designDecoder(set, { type: '3D', order: 1, method: 'vls', maxRE: true, maxRECrossoverHz: -5 })).toThrow(/maxRECrossoverHz/);
+    expect(() => designDecoder(set, /** @type {any} */ ({ type: '3D', order: 1, method: 'vls', maxRE: true, maxRECrossoverHz: 'low' }))).toThrow(/maxRECrossoverHz/);
   });
 });

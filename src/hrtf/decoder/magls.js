@@ -1,24 +1,39 @@
 // Magnitude least squares (Schoerkhuber, Zaunschirm & Hoeldrich, "Binaural rendering of Ambisonic
 // signals via magnitude least squares", DAGA 2018). Per frequency bin the SH-domain filters c(f) of
 // one ear minimise sum_q w_q |y_q^T c(f) - H_q(f)|^2 + lambda |c|^2 over the measured grid. Above the
-// cut-on f_c = N c / (2 pi r), r = 8.75 cm, order N cannot follow the HRTF phase, so the fit targets
-// |H_q(f)| e^{i phi_q}, with phi_q the phase of the previous bin's solution at q (one iteration of
-// the iterative MagLS per bin). Across a half-octave band around f_c the target blends from H to the
-// magnitude target with a raised cosine, so the filters have no kink at f_c.
+// cut-on f_c, order N cannot follow the HRTF phase, so the fit targets |H_q(f)| e^{i phi_q}, with
+// phi_q the phase of the previous bin's solution at q (one iteration of the iterative MagLS per
+// bin). Across a half-octave band around f_c the target blends from H to the magnitude target with
+// a raised cosine, so the filters have no kink at f_c.
 
 import { channelCount } from '../../ambisonics/channels.js';
 import { shMatrix } from '../../ambisonics/sh.js';
 import { createHrirInterpolator } from '../interpolate.js';
-import { nextPowerOfTwo, isPowerOfTwo, realSignal, fft } from './fft.js';
+import { nextPowerOfTwo, isPowerOfTwo } from './fft.js';
 import { gridWeights } from './quadrature.js';
 import { leastSquaresProjector } from './least-squares.js';
 import { onsetTime } from './onset.js';
+import { spectraByBin, rotatePhase, firFromSpectra } from './spectra.js';
 
 const SPEED_OF_SOUND = 343;
 const HEAD_RADIUS = 0.0875;
+/**
+ * Below ~1.5 kHz the ITD carried by the phase is the dominant lateral cue (duplex theory), so the
+ * default cut-on never drops below 2 kHz, where a 4th-order 1.5 kHz ITD analysis has lost 19 dB:
+ * from N c / 2 pi r (624 Hz at N = 1) the magnitude fit doubled the KU100's ITD error
+ * (93 -> 222 us) and, on MIT KEMAR, whose raw spectrum rises 30 dB up to 2 kHz, a 1.5 kHz floor
+ * still flipped lateral ITDs (N = 1-2: 380 us mean error).
+ */
+const ITD_FLOOR_HZ = 2000;
+/**
+ * The phase carried over from bin to bin makes the filters' circular responses long; on a 256-point
+ * grid they wrapped onto themselves (KU100, order 4: LSD 1.15 dB at 256 points, 1.05 dB at 1024).
+ */
+const MIN_FFT = 1024;
 
 /**
- * Cut-on frequency of the magnitude-only fit for order N.
+ * Order-dependent frequency N c / (2 pi r), r = 8.75 cm, above which order N cannot follow the HRTF
+ * phase (k r = N).
  * @param {number} order
  * @returns {number} Hz
  */
@@ -27,42 +42,76 @@ export function magLsCutOn(order) {
 }
 
 /**
+ * Default cut-on of the magnitude-only fit: max(N c / (2 pi r), 2 kHz).
+ * @param {number} order
+ * @returns {number} Hz
+ */
+export function defaultMagLsCutOn(order) {
+  return Math.max(magLsCutOn(order), ITD_FLOOR_HZ);
+}
+
+/**
+ * Weight of the magnitude target at frequency f: 0 below f_c 2^-1/4, 1 above f_c 2^1/4, a raised
+ * cosine in log frequency between.
+ * @param {number} f  Hz
+ * @param {number} cutOn  Hz
+ * @returns {number}
+ */
+export function magLsBlend(f, cutOn) {
+  const lo = cutOn * 2 ** -0.25, hi = cutOn * 2 ** 0.25;
+  if (!(f > lo)) return 0;
+  if (f >= hi) return 1;
+  return 0.5 - 0.5 * Math.cos((Math.PI * Math.log2(f / lo)) / Math.log2(hi / lo));
+}
+
+/**
  * @typedef {object} MagLsOptions
- * @property {number} [fftSize]         power of two >= HRIR length; default nextPow2(2 * length)
+ * @property {number} [fftSize]         power of two >= HRIR length; default max(1024, nextPow2(2 * length))
  * @property {number} [regularization]  Tikhonov lambda relative to the mean diagonal of Y^T W Y; default 1e-2
- * @property {number} [cutOnHz]         default magLsCutOn(order)
+ * @property {number} [cutOnHz]         default defaultMagLsCutOn(order)
  * @property {number} [length]          output taps; default the HRIR length
  */
 
 /**
+ * The checked settings of a MagLS design.
  * @param {import('../types.js').HrirSet} set
- * @param {import('../../acoustics/types.js').AmbiType} type
  * @param {number} order
- * @param {MagLsOptions} [options]
- * @returns {{left: Float64Array[], right: Float64Array[], length: number}}
+ * @param {MagLsOptions} options
+ * @returns {{nfft: number, lambda: number, cutOn: number, outLength: number}}
  */
-export function designMagLs(set, type, order, options = {}) {
-  const K = channelCount(type, order);
-  const nfft = options.fftSize ?? nextPowerOfTwo(Math.max(2 * set.length, 16));
+export function magLsSettings(set, order, options) {
+  const nfft = options.fftSize ?? nextPowerOfTwo(Math.max(2 * set.length, MIN_FFT));
   if (!isPowerOfTwo(nfft) || nfft < set.length) {
     throw new RangeError(`fftSize must be a power of two >= the HRIR length ${set.length}, got ${nfft}`);
   }
   const lambda = options.regularization ?? 1e-2;
   if (!(Number.isFinite(lambda) && lambda >= 0)) throw new RangeError(`regularization must be >= 0, got ${lambda}`);
-  const cutOn = options.cutOnHz ?? magLsCutOn(order);
+  const cutOn = options.cutOnHz ?? defaultMagLsCutOn(order);
   // Infinity is allowed: a plain least-squares fit at every frequency.
   if (!(cutOn >= 0)) throw new RangeError(`cutOnHz must be >= 0 (Infinity: no magnitude fit), got ${cutOn}`);
   const outLength = options.length ?? set.length;
   if (!(Number.isInteger(outLength) && outLength >= 1 && outLength <= nfft)) {
     throw new RangeError(`length must be an integer from 1 to fftSize ${nfft}, got ${outLength}`);
   }
+  return { nfft, lambda, cutOn, outLength };
+}
+
+/**
+ * @param {import('../types.js').HrirSet} set
+ * @param {import('../../acoustics/types.js').AmbiType} type  '3D' or '2D' (mixed: see mixed.js)
+ * @param {number} order
+ * @param {MagLsOptions} [options]
+ * @returns {{left: Float64Array[], right: Float64Array[], length: number}}
+ */
+export function designMagLs(set, type, order, options = {}) {
+  const K = channelCount(type, order);
+  const { nfft, lambda, cutOn, outLength } = magLsSettings(set, order, options);
 
   const grid = fitGrid(set, type, order);
   const M = grid.weights.length;
   const Y = shMatrix(type, order, grid.azimuth, grid.elevation);
   const P = leastSquaresProjector(Y, grid.weights, K, lambda);
   const bins = nfft / 2 + 1;
-  const lo = cutOn * 2 ** -0.25, hi = cutOn * 2 ** 0.25;
   const H = spectraByBin(grid.left, grid.right, M, set.length, nfft);
   // The magnitude fit carries the phase over from bin to bin, so above f_c it barely turns: relative
   // to the IRs' common delay the filters would come out zero-phase, centred on t = 0 and cut in half
@@ -77,8 +126,7 @@ export function designMagLs(set, type, order, options = {}) {
   const C = Array.from({ length: 4 }, () => new Float64Array(bins * K)); // Lre, Lim, Rre, Rim
   const T = Array.from({ length: 4 }, () => new Float64Array(M));
   for (let k = 0; k < bins; k++) {
-    const f = (k * set.sampleRate) / nfft;
-    const beta = k === 0 || f <= lo ? 0 : f >= hi ? 1 : 0.5 - 0.5 * Math.cos((Math.PI * Math.log2(f / lo)) / Math.log2(hi / lo));
+    const beta = k === 0 ? 0 : magLsBlend((k * set.sampleRate) / nfft, cutOn);
     const h = H.map((a) => a.subarray(k * M, (k + 1) * M));
     if (beta === 0) for (let c = 0; c < 4; c++) T[c].set(h[c]);
     else magnitudeTargets(Y, C.map((a) => a.subarray((k - 1) * K, k * K)), h, beta, M, K, T);
@@ -86,41 +134,21 @@ export function designMagLs(set, type, order, options = {}) {
   }
   rotatePhase(C, bins, K, nfft, -bulk);
   return {
-    left: toFilters(C[0], C[1], K, bins, nfft, outLength),
-    right: toFilters(C[2], C[3], K, bins, nfft, outLength),
+    left: firFromSpectra(C[0], C[1], K, bins, nfft, outLength),
+    right: firFromSpectra(C[2], C[3], K, bins, nfft, outLength),
     length: outLength,
   };
 }
 
 /**
  * Mean onset (samples) over all IRs of both ears.
- * @param {Float64Array} left @param {Float64Array} right @param {number} M @param {number} n
+ * @param {ArrayLike<number>} left @param {ArrayLike<number>} right @param {number} M @param {number} n
+ * @returns {number}
  */
-function meanOnset(left, right, M, n) {
+export function meanOnset(left, right, M, n) {
   let sum = 0;
   for (let q = 0; q < M; q++) sum += onsetTime(left, q * n, n) + onsetTime(right, q * n, n);
   return sum / (2 * M);
-}
-
-/**
- * Multiplies bin-major spectra [L re, L im, R re, R im] (bins x count) by e^{+i 2 pi k advance / nfft},
- * i.e. advances them circularly by `advance` samples (negative: delays; an integer keeps the
- * Nyquist bin real).
- * @param {Float64Array[]} S @param {number} bins @param {number} count @param {number} nfft @param {number} advance
- */
-function rotatePhase(S, bins, count, nfft, advance) {
-  for (let k = 0; k < bins; k++) {
-    const a = (2 * Math.PI * k * advance) / nfft;
-    const c = Math.cos(a), s = Math.sin(a);
-    for (let e = 0; e < 4; e += 2) {
-      const re = S[e], im = S[e + 1];
-      for (let j = k * count; j < (k + 1) * count; j++) {
-        const r = re[j], i = im[j];
-        re[j] = r * c - i * s;
-        im[j] = r * s + i * c;
-      }
-    }
-  }
 }
 
 /**
@@ -189,21 +217,28 @@ function project(P, T, M, K, C, k, realOnly) {
 }
 
 /**
- * Directions, weights and IRs the fit runs on. 3D and mixed: the measured grid with Voronoi
- * weights. 2D: its basis ignores elevation, so the fit runs on the horizon only, on equally spaced
- * directions interpolated from the set (measured ones where the grid has a horizontal ring).
+ * The measured grid with its solid-angle (Voronoi) weights and IRs.
+ * @param {import('../types.js').HrirSet} set
+ * @returns {{azimuth: Float64Array, elevation: Float64Array, weights: Float64Array, left: Float64Array, right: Float64Array}}
+ */
+export function measuredFitGrid(set) {
+  const { weights } = gridWeights(set.azimuth, set.elevation);
+  return {
+    azimuth: set.azimuth, elevation: set.elevation, weights,
+    left: Float64Array.from(set.left), right: Float64Array.from(set.right),
+  };
+}
+
+/**
+ * Directions, weights and IRs the fit runs on. 3D: the measured grid. 2D: its basis ignores
+ * elevation, so the fit runs on the horizon only, on equally spaced directions interpolated from
+ * the set (measured ones where the grid has a horizontal ring).
  * @param {import('../types.js').HrirSet} set
  * @param {import('../../acoustics/types.js').AmbiType} type
  * @param {number} order
  */
 function fitGrid(set, type, order) {
-  if (type !== '2D') {
-    const { weights } = gridWeights(set.azimuth, set.elevation);
-    return {
-      azimuth: set.azimuth, elevation: set.elevation, weights,
-      left: Float64Array.from(set.left), right: Float64Array.from(set.right),
-    };
-  }
+  if (type !== '2D') return measuredFitGrid(set);
   const Q = Math.max(72, 4 * (2 * order + 1));
   const interp = createHrirInterpolator(set);
   const azimuth = new Float64Array(Q), elevation = new Float64Array(Q);
@@ -215,62 +250,4 @@ function fitGrid(set, type, order) {
     right.set(h.right, q * set.length);
   }
   return { azimuth, elevation, weights: new Float64Array(Q).fill(1 / Q), left, right };
-}
-
-/**
- * Spectra of both ears' IRs, stored bin-major (bin k holds all directions contiguously) for the fit
- * loops. One complex FFT per direction carries both ears: with z = l + i r,
- * L[k] = (Z[k] + conj Z[n-k]) / 2 and R[k] = (Z[k] - conj Z[n-k]) / 2i.
- * @param {Float64Array} left  M x n
- * @param {Float64Array} right
- * @param {number} M
- * @param {number} n  taps per IR
- * @param {number} nfft
- * @returns {Float64Array[]}  [L re, L im, R re, R im], each bins x M
- */
-function spectraByBin(left, right, M, n, nfft) {
-  const bins = nfft / 2 + 1;
-  const out = Array.from({ length: 4 }, () => new Float64Array(bins * M));
-  const [lr, li, rr, ri] = out;
-  const zr = new Float64Array(nfft), zi = new Float64Array(nfft);
-  for (let q = 0; q < M; q++) {
-    zr.fill(0); zi.fill(0);
-    for (let t = 0; t < n; t++) { zr[t] = left[q * n + t]; zi[t] = right[q * n + t]; }
-    fft(zr, zi);
-    for (let k = 0; k < bins; k++) {
-      const j = k === 0 ? 0 : nfft - k;
-      const idx = k * M + q;
-      lr[idx] = 0.5 * (zr[k] + zr[j]); li[idx] = 0.5 * (zi[k] - zi[j]);
-      rr[idx] = 0.5 * (zi[k] + zi[j]); ri[idx] = -0.5 * (zr[k] - zr[j]);
-    }
-  }
-  return out;
-}
-
-/**
- * Back to FIR: inverse FFT, keep the first `length` taps and fade the last eighth out with a
- * half-Hann window, so truncating the tail of the circular response does not leave a step.
- * @param {Float64Array} Cre  bins x K
- * @param {Float64Array} Cim
- * @param {number} K
- * @param {number} bins
- * @param {number} nfft
- * @param {number} length
- * @returns {Float64Array[]}
- */
-function toFilters(Cre, Cim, K, bins, nfft, length) {
-  const fade = Math.max(1, Math.floor(length / 8));
-  const out = [];
-  const re = new Float64Array(bins), im = new Float64Array(bins);
-  for (let i = 0; i < K; i++) {
-    for (let k = 0; k < bins; k++) { re[k] = Cre[k * K + i]; im[k] = Cim[k * K + i]; }
-    const x = realSignal(re, im, nfft);
-    const h = new Float64Array(length);
-    for (let t = 0; t < length; t++) {
-      const fromEnd = length - 1 - t;
-      h[t] = x[t] * (fromEnd < fade ? 0.5 - 0.5 * Math.cos((Math.PI * (fromEnd + 0.5)) / fade) : 1);
-    }
-    out.push(h);
-  }
-  return out;
 }
