@@ -162,6 +162,7 @@ async function run(args) {
     writeFileSync(file, report.bytes);
     if (report.clipped > 0) process.stderr.write(`warning: ${report.clipped} samples clipped in ${file}; try --volume or --format float32\n`);
   };
+  for (const note of result.notes) process.stderr.write(`note: ${note}\n`);
   write(args.out, [result.left, result.right]);
   if (typeof args.hoa === 'string' && result.hoa) write(args.hoa, result.hoa);
   const seconds = (result.left.length / rate).toFixed(2);

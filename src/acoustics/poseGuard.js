@@ -3,9 +3,10 @@
 
 /** @typedef {import('./types.js').Pose} Pose */
 
-/** Listener coordinates beyond ±1 km are clamped: far enough that nothing audible changes, small
- * enough that squared distances stay far from overflow. */
-export const POSITION_LIMIT = 1000;
+/** Listener coordinates beyond ±100 km are clamped: past the 61 km a 179 s Web Audio delay line can
+ * hold, so nothing audible changes, yet far enough that a listener inside any room the scene format
+ * accepts in practice (the validator warns above 1 km; 10 km rooms are tested) is never moved. */
+export const POSITION_LIMIT = 100_000;
 
 const KEYS = /** @type {const} */ (['x', 'y', 'z', 'yaw', 'pitch', 'roll']);
 

@@ -12,7 +12,16 @@ import { resample } from '../dsp/resample.js';
 export function decoderBuffers(ctx, filters) {
   checkFilters(filters);
   const rate = ctx.sampleRate;
-  const convert = (/** @type {Float32Array} */ x) => (filters.sampleRate === rate ? x : resample(x, filters.sampleRate, rate));
+  // The resampler keeps sample values (right for signals); an impulse response must keep its
+  // frequency response instead, whose DC gain is the sum of its taps: at twice the rate there are
+  // twice as many taps, so each is scaled by from/to (without it 96 kHz played 48 kHz HRIRs +6 dB).
+  const scale = filters.sampleRate / rate;
+  const convert = (/** @type {Float32Array} */ x) => {
+    if (filters.sampleRate === rate) return x;
+    const y = resample(x, filters.sampleRate, rate);
+    for (let i = 0; i < y.length; i++) y[i] *= scale;
+    return y;
+  };
   const out = [];
   for (let c = 0; c < filters.channels; c++) {
     const left = convert(filters.left[c]);
