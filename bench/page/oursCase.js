@@ -17,6 +17,7 @@ export const RATE = 48000;
  * @property {0|1|2} imageOrder
  * @property {boolean} [nfc]     NFC on every object (and the global switch on)
  * @property {boolean} [still]   the listener stands still: no parameter ramps after the start
+ * @property {'worklet'|'nodes'} [encoder]  default: the plan's (worklet in Chromium)
  * @property {number} K          objects
  * @property {number} duration   s of audio
  * @property {number} timeoutMs
@@ -27,10 +28,10 @@ export const RATE = 48000;
  */
 export async function runOurs(spec) {
   const scene = syntheticScene(spec.K, { nfc: !!spec.nfc });
-  const plan = makeRenderPlan(scene, { type: spec.type, order: spec.order, imageOrder: spec.imageOrder, nfc: !!spec.nfc });
+  const plan = makeRenderPlan(scene, { type: spec.type, order: spec.order, imageOrder: spec.imageOrder, nfc: !!spec.nfc, encoder: spec.encoder });
   const decoder = await decoderFor(spec.type, spec.order);
   const ctx = new OfflineAudioContext({ numberOfChannels: 2, length: Math.ceil(spec.duration * RATE), sampleRate: RATE });
-  if (plan.counts.nfc > 0) await loadWorklets(ctx);
+  if (plan.counts.nfc > 0 || plan.settings.encoder === 'worklet') await loadWorklets(ctx);
   const b0 = performance.now();
   const noise = noiseBuffer(ctx);
   const engine = new WalkEngine(ctx, {
@@ -50,7 +51,7 @@ export async function runOurs(spec) {
   });
   engine.dispose();
   return {
-    ...timing, buildMs, paths: plan.paths.length, nodes: built.total,
+    ...timing, buildMs, paths: plan.paths.length, nodes: built.total, encoder: plan.settings.encoder,
     countsMatch: sameCounts(plan.counts, built), heap,
   };
 }

@@ -19,6 +19,9 @@
  * @property {number} order         3D 0..4, 2D 0..15, mixed 1..10
  * @property {0|1|2} imageOrder
  * @property {boolean} nfc          global switch; NFC runs only on objects that ask for it
+ * @property {'worklet'|'nodes'} [encoder]  Ambisonics encoder: one AudioWorklet per path set, or a
+ *   GainNode per path and channel; default 'worklet' where the realm has AudioWorkletNode
+ *   (src/plan/settings.js defaultEncoder)
  */
 
 /**

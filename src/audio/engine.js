@@ -9,10 +9,12 @@ import { PathSet } from './pathSet.js';
 import { AmbiChain, SAFETY } from './ambiChain.js';
 import { SmoothParam } from './smoothParam.js';
 import { nfcFactory } from './nfcNode.js';
+import { encoderFactory } from './encoderNode.js';
 import { computeFrame } from '../acoustics/frame.js';
 import { headRotation } from '../acoustics/pose.js';
 import { finitePose } from '../acoustics/poseGuard.js';
 import { isRotation } from '../headtracker/rotation.js';
+import { ClampNotes } from './clampNotes.js';
 
 /** @typedef {import('../acoustics/types.js').RenderPlan} RenderPlan */
 /** @typedef {import('../acoustics/types.js').Pose} Pose */
@@ -24,7 +26,7 @@ import { isRotation } from '../headtracker/rotation.js';
  * @property {AudioBuffer[]} buffers   decoded files, parallel to plan.buffers
  * @property {DecoderFilters} decoder  for plan.settings.type/order
  * @property {number} [refRadius]      HRIR measurement radius, m (NFC reference); default 1
- * @property {typeof AudioWorkletNode} [AudioWorkletNode]  the context's class; needed for NFC
+ * @property {typeof AudioWorkletNode} [AudioWorkletNode]  the context's class; needed for NFC and the 'worklet' encoder
  * @property {AudioNode} [destination] default ctx.destination
  * @property {number} [volume]         linear master gain, default 1
  * @property {Pose} [pose]             default: the scene's listener start
@@ -50,7 +52,11 @@ export class WalkEngine {
     this.volume = checkVolume(options.volume ?? 1);
     this.paused = false;
     this.registry = new NodeRegistry();
-    this.createNfc = nfcFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode, options.refRadius ?? 1);
+    this.refRadius = options.refRadius ?? 1;
+    this.createNfc = nfcFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode, this.refRadius);
+    this.createEncoder = encoderFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode);
+    /** every runtime clamp, stated (notes.list()) */
+    this.notes = new ClampNotes();
 
     const ls = plan.room.listenerStart;
     const start = { x: ls.x, y: ls.y, z: ls.z, yaw: (plan.room.listenerYaw * Math.PI) / 180, pitch: 0, roll: 0 };
@@ -93,6 +99,7 @@ export class WalkEngine {
    */
   setPose(pose) {
     const next = finitePose(pose, this.pose);
+    this.notes.observePose(pose, next, this.now());
     const changed = ['x', 'y', 'z', 'yaw', 'pitch', 'roll'].some((k) => next[k] !== this.pose[k]);
     if (!changed) return false;
     this.pose = next;
@@ -201,14 +208,21 @@ export class WalkEngine {
   /**
    * One control-loop step: ramp every parameter to the current pose and dispose faded parts.
    * @param {number} [time] context time the ramps start; default now
-   * @returns {boolean} whether the engine wants more ticks (a fade is still running)
+   * @returns {boolean} whether the engine wants more ticks (a fade is still running, a delay catching up)
    */
   tick(time = this.ctx.currentTime) {
     if (Number.isFinite(time) && time > this.clock) this.clock = time;
     if (this.dirty) {
       this.dirty = false;
       this.paths.frame = computeFrame(this.paths.plan, this.pose, this.paths.frame);
-      this.paths.update(this.paths.frame, time, this.rampTime);
+      const catchingUp = this.paths.update(this.paths.frame, time, this.rampTime);
+      this.notes.observeFrame(this.paths.plan, this.paths.frame, time, this.refRadius);
+      if (catchingUp > 0) {
+        // A delay jump larger than the slope limit is spread over the next ticks.
+        this.dirty = true;
+        this.notes.add('delay-slope', () => `t = ${time} s: ${catchingUp} path delay(s) jumped faster than the Doppler limit `
+          + '(radial speed > 171 m/s, e.g. a teleport); they catch up at slope 0.5 s/s');
+      }
       this.ambi.rotate(this.rotation, time, this.rampTime);
       for (const r of this.retiring) {
         if (r.paths) { r.paths.frame = computeFrame(r.paths.plan, this.pose, r.paths.frame); r.paths.update(r.paths.frame, time, this.rampTime); }
@@ -222,7 +236,17 @@ export class WalkEngine {
       return false;
     });
     const decoderFading = this.ambi.collect(time);
-    return this.retiring.length > 0 || decoderFading;
+    return this.retiring.length > 0 || decoderFading || this.dirty;
+  }
+
+  /**
+   * Waits until every encoder worklet has received the gains scheduled so far. Port messages are
+   * asynchronous: an offline render that starts first would play its opening with stale gains.
+   * @returns {Promise<void>}
+   */
+  async sync() {
+    const sets = [this.paths, ...this.retiring.map((r) => r.paths).filter(Boolean)];
+    await Promise.all(sets.map((p) => p.sync()));
   }
 
   /** @returns {Record<string, number>} live nodes by kind, plus `total` */
@@ -287,10 +311,13 @@ export class WalkEngine {
    * @param {number} time
    */
   makePaths(plan, ambi, gain, time) {
-    const set = new PathSet(this.ctx, this.registry, plan, this.sources, { initialGain: gain, createNfc: this.createNfc });
+    const set = new PathSet(this.ctx, this.registry, plan, this.sources, {
+      initialGain: gain, createNfc: this.createNfc, createEncoder: this.createEncoder,
+    });
     set.connectTo(ambi.rotator);
     set.frame = computeFrame(plan, this.pose);
     set.update(set.frame, time, 0);
+    this.notes.observeFrame(plan, set.frame, time, this.refRadius);
     return set;
   }
 

@@ -1,11 +1,18 @@
 // The signal chain of one propagation path (direct sound or image source):
 // delay (eq. 7, Doppler from its ramps) -> gain (eqs. 5, 6) -> reflection low-pass -> NFC ->
-// one encoder gain per Ambisonics channel, summed on the encoder buses.
+// one encoder gain per Ambisonics channel, summed on the encoder buses ('nodes' encoder), or a lane
+// of the path set's encoder worklet ('worklet' encoder, src/audio/encoderWorklet.js).
 import { SmoothParam } from './smoothParam.js';
 
 // Web Audio's biquad Q for low-pass is in dB: -3.01 dB is Q = 1/sqrt(2), Butterworth, so the
 // wall absorption never adds a resonant bump at the cut-off.
 const BUTTERWORTH_Q_DB = 20 * Math.log10(Math.SQRT1_2);
+
+// A delay d(t) reads the input at t − d(t): the read point moves forward only while d' < 1, and
+// the pitch factor is 1 − d'. Radial speeds up to 0.5·343 = 171 m/s are rendered exactly; a faster
+// move or a teleport lets the delay catch up at this slope (an octave down or a fifth up) instead
+// of playing the input backwards or skipping it.
+export const MAX_DELAY_SLOPE = 0.5;
 
 export class PathChain {
   /**
@@ -13,10 +20,12 @@ export class PathChain {
    * @param {import('./nodeRegistry.js').NodeRegistry} registry
    * @param {import('../acoustics/types.js').PathPlan} path
    * @param {{maxDelay:number, degrees:ArrayLike<number>, buses:AudioNode[],
-   *   createNfc?: ((maxDegree:number) => AudioWorkletNode)|null}} options
-   *   degrees: degree of each channel; createNfc: needed only when path.nfc
+   *   createNfc?: ((maxDegree:number) => AudioWorkletNode)|null,
+   *   encoder?: {worklet: import('./encoderWorklet.js').WorkletEncoder, index: number}|null}} options
+   *   degrees: degree of each channel; createNfc: needed only when path.nfc; encoder: the path
+   *   set's encoder worklet and this path's index in it (no encoder GainNodes are built then)
    */
-  constructor(ctx, registry, path, { maxDelay, degrees, buses, createNfc = null }) {
+  constructor(ctx, registry, path, { maxDelay, degrees, buses, createNfc = null, encoder = null }) {
     this.registry = registry;
     this.path = path;
     this.degrees = degrees;
@@ -27,7 +36,7 @@ export class PathChain {
 
     const delay = add('delays', ctx.createDelay(maxDelay));
     this.input = delay;
-    this.delay = new SmoothParam(delay.delayTime, 0, { min: 0, max: maxDelay });
+    this.delay = new SmoothParam(delay.delayTime, 0, { min: 0, max: maxDelay, maxRate: MAX_DELAY_SLOPE });
     const gain = add('pathGains', ctx.createGain());
     this.gain = new SmoothParam(gain.gain, 0);
     delay.connect(gain);
@@ -54,6 +63,11 @@ export class PathChain {
     }
     /** @type {SmoothParam[]} */
     this.encoders = [];
+    this.worklet = encoder;
+    if (encoder) {
+      encoder.worklet.connectPath(encoder.index, last, nfc);
+      return;
+    }
     for (let c = 0; c < degrees.length; c++) {
       const enc = add('encoderGains', ctx.createGain());
       this.encoders.push(new SmoothParam(enc.gain, 0));
@@ -70,9 +84,11 @@ export class PathChain {
    * @param {ArrayLike<number>} sh  basis functions at the path's direction, one per channel
    * @param {number} time       s
    * @param {number} duration   ramp length, s
+   * @returns {boolean} the delay is still catching up (slope limit): tick again
    */
   update(frame, i, sh, time, duration) {
     this.apply(frame, i, sh, (p, v) => p.rampTo(v, time, duration));
+    return this.delay.pending;
   }
 
   /**
@@ -98,6 +114,8 @@ export class PathChain {
     set(this.gain, frame.gain[i]);
     if (this.nfcDistance) set(this.nfcDistance, frame.nfcDistance[i]);
     const near = frame.nearField[i];
+    // The worklet's gains are staged here and sent for the whole set at once (PathSet.update).
+    if (this.worklet) this.worklet.worklet.writePath(this.worklet.index, sh, near);
     for (let c = 0; c < this.encoders.length; c++) {
       set(this.encoders[c], this.degrees[c] > 0 ? sh[c] * near : sh[c]);
     }

@@ -2,6 +2,7 @@
 // crossfade point when only the paths change (image order, NFC on/off): the rotator and decoder
 // stay, the old and the new set overlap for one fade and the old set is then disposed.
 import { PathChain } from './pathChain.js';
+import { WorkletEncoder } from './encoderWorklet.js';
 import { SmoothParam } from './smoothParam.js';
 import { shBasis } from '../ambisonics/sh.js';
 import { channelDegrees } from '../ambisonics/channels.js';
@@ -12,9 +13,11 @@ export class PathSet {
    * @param {import('./nodeRegistry.js').NodeRegistry} registry
    * @param {import('../acoustics/types.js').RenderPlan} plan
    * @param {import('./sourceBank.js').SourceBank} sources
-   * @param {{initialGain:number, createNfc?: ((maxDegree:number) => AudioWorkletNode)|null}} options
+   * @param {{initialGain:number, createNfc?: ((maxDegree:number) => AudioWorkletNode)|null,
+   *   createEncoder?: ((layout: import('./encoderLayout.js').EncoderLayout) => AudioWorkletNode)|null}} options
+   *   createEncoder: needed when plan.settings.encoder is 'worklet'
    */
-  constructor(ctx, registry, plan, sources, { initialGain, createNfc = null }) {
+  constructor(ctx, registry, plan, sources, { initialGain, createNfc = null, createEncoder = null }) {
     const { type, order } = plan.settings;
     this.type = type;
     this.order = order;
@@ -34,9 +37,16 @@ export class PathSet {
       this.buses.push(bus);
       this.fades.push(new SmoothParam(bus.gain, initialGain, { min: 0, max: 1 }));
     }
-    this.chains = plan.paths.map((path) => {
+    /** @type {WorkletEncoder|null} */
+    this.encoder = null;
+    if (plan.settings.encoder === 'worklet') {
+      if (!createEncoder) throw new TypeError("PathSet: the plan's encoder is 'worklet' but no encoder node factory was given");
+      this.encoder = new WorkletEncoder(ctx, registry, plan.paths, this.degrees, this.buses, createEncoder);
+    }
+    this.chains = plan.paths.map((path, index) => {
       const chain = new PathChain(ctx, registry, path, {
         maxDelay: plan.maxDelay, degrees: this.degrees, buses: this.buses, createNfc,
+        encoder: this.encoder ? { worklet: this.encoder, index } : null,
       });
       const speaker = plan.speakers[path.speakerIndex];
       sources.connect(speaker.bufferIndex, speaker.channel, chain.input);
@@ -59,17 +69,21 @@ export class PathSet {
    * @param {import('../acoustics/types.js').FrameParams} frame
    * @param {number} time
    * @param {number} duration  ramp length; 0 jumps (for a set that is still silent)
+   * @returns {number} paths whose delay is still catching up with a jump (slope limit)
    */
   update(frame, time, duration) {
     const { type, order, sh } = this;
+    let pending = 0;
     for (let i = 0; i < this.chains.length; i++) {
       const az = frame.azimuth[i], el = frame.elevation[i];
       // A non-finite direction keeps the chain's last encoder gains rather than throwing mid-walk.
       if (!Number.isFinite(az) || !Number.isFinite(el)) continue;
       shBasis(type, order, az, el, sh);
-      if (duration > 0) this.chains[i].update(frame, i, sh, time, duration);
+      if (duration > 0) { if (this.chains[i].update(frame, i, sh, time, duration)) pending++; }
       else this.chains[i].prime(frame, i, sh, time);
     }
+    if (this.encoder) this.encoder.commit(time, duration);
+    return pending;
   }
 
   /**
@@ -92,12 +106,17 @@ export class PathSet {
     for (const f of this.fades) f.rampTo(value, time, duration);
   }
 
+  /** @returns {Promise<void>} resolves when an encoder worklet has every gain point sent so far */
+  sync() { return this.encoder ? this.encoder.sync() : Promise.resolve(); }
+
   dispose() {
     this.chains.forEach((chain, i) => {
       const speaker = this.plan.speakers[this.plan.paths[i].speakerIndex];
       this.sources.disconnect(speaker.bufferIndex, speaker.channel, chain.input);
       chain.dispose();
     });
+    if (this.encoder) this.encoder.dispose();
+    this.encoder = null;
     this.registry.releaseAll(this.buses);
     this.chains = [];
     this.buses = [];

@@ -26,7 +26,7 @@ import { n3dToAmbix } from './ambix.js';
 /**
  * @param {WalkOptions} o
  * @returns {Promise<{left: Float32Array, right: Float32Array, sampleRate: number, hoa: Float32Array[]|null,
- *   nodeCounts: Record<string, number>}>}
+ *   nodeCounts: Record<string, number>, notes: string[]}>}  notes: the plan's and the engine's stated clamps
  */
 export async function renderWalk(o) {
   if (!o || typeof o.OfflineAudioContext !== 'function') throw new TypeError('renderWalk: pass OfflineAudioContext (the constructor)');
@@ -82,6 +82,7 @@ export async function renderWalk(o) {
     engine.tick(t);
     if (o.onTick) o.onTick(engine, t);
   }
+  await engine.sync();
   const rendered = await ctx.startRendering();
   const nodeCounts = engine.nodeCounts();
   const channel = (/** @type {number} */ c) => Float32Array.from(rendered.getChannelData(c));
@@ -91,6 +92,7 @@ export async function renderWalk(o) {
     sampleRate: rate,
     hoa: o.hoa ? n3dToAmbix(Array.from({ length: hoaChannels }, (_, c) => channel(2 + c)), o.plan.settings.type, o.plan.settings.order) : null,
     nodeCounts,
+    notes: [...(/** @type {{notes?: string[]}} */ (o.plan).notes ?? []), ...engine.notes.list()],
   };
   engine.dispose();
   return result;

@@ -4,6 +4,10 @@
 /** @typedef {import('../acoustics/types.js').AmbiType} AmbiType */
 /** @typedef {{channels:number}} BufferLike */
 /** @typedef {{order:number, nfc:boolean}} PathLike */
+/** @typedef {'worklet'|'nodes'} EncoderMode */
+
+/** Mono lanes per encoder-worklet input: Web Audio's ChannelMerger cap. */
+export const LANES_PER_MERGER = 32;
 
 /** @param {BufferLike[]} buffers one AudioBufferSourceNode per file */
 export const bufferSourceCount = (buffers) => buffers.length;
@@ -17,8 +21,29 @@ export const pathGainCount = (paths) => paths.length;
 export const lowpassCount = (paths) => paths.filter((p) => p.order > 0).length;
 /** @param {PathLike[]} paths one AudioWorkletNode per path with NFC */
 export const nfcCount = (paths) => paths.filter((p) => p.nfc).length;
-/** @param {PathLike[]} paths @param {number} channels one GainNode per path and channel (eq. 1) */
-export const encoderGainCount = (paths, channels) => paths.length * channels;
+/**
+ * One GainNode per path and channel (eq. 1) with the 'nodes' encoder; none with 'worklet', where
+ * the encoder worklet applies every gain.
+ * @param {PathLike[]} paths @param {number} channels @param {EncoderMode} [encoder]
+ */
+export const encoderGainCount = (paths, channels, encoder = 'nodes') => (encoder === 'worklet' ? 0 : paths.length * channels);
+/**
+ * Mono signals the encoder worklet reads: one per plain path, one per degree 0..N (its NFC node's
+ * outputs) per NFC path, since degree-n channels must take NFC output n.
+ * @param {{nfc:boolean}[]} paths @param {number} maxDegree  the order N
+ */
+export const encoderLaneCount = (paths, maxDegree) => paths.reduce((n, p) => n + (p.nfc ? maxDegree + 1 : 1), 0);
+/**
+ * ChannelMergers feeding the encoder worklet, one per 32 lanes (each is one worklet input).
+ * @param {PathLike[]} paths @param {number} maxDegree @param {EncoderMode} [encoder]
+ */
+export const encoderMergerCount = (paths, maxDegree, encoder = 'nodes') => (
+  encoder === 'worklet' ? Math.ceil(encoderLaneCount(paths, maxDegree) / LANES_PER_MERGER) : 0);
+/**
+ * One encoder AudioWorkletNode per path set (it has as many inputs as mergers), none without paths.
+ * @param {PathLike[]} paths @param {EncoderMode} [encoder]
+ */
+export const encoderWorkletCount = (paths, encoder = 'nodes') => (encoder === 'worklet' && paths.length > 0 ? 1 : 0);
 /** @param {number} channels one summing GainNode per Ambisonics channel */
 export const encoderBusCount = (channels) => channels;
 /** @param {number} channels */
@@ -47,10 +72,13 @@ export function rotatorGainCount(type, order) {
 }
 
 /**
- * @param {{buffers: BufferLike[], paths: PathLike[], type: AmbiType, order: number, channels: number}} g
- * @returns {Record<string, number>} per kind, plus `total`
+ * @param {{buffers: BufferLike[], paths: PathLike[], type: AmbiType, order: number, channels: number,
+ *   encoder?: EncoderMode}} g  encoder: default 'nodes'
+ * @returns {Record<string, number>} per kind, plus `total`; the worklet kinds (encoderMergers,
+ *   encoderWorklets) appear only with encoder 'worklet', so 'nodes' counts keep their old shape
  */
-export function nodeCounts({ buffers, paths, type, order, channels }) {
+export function nodeCounts({ buffers, paths, type, order, channels, encoder = 'nodes' }) {
+  if (encoder !== 'nodes' && encoder !== 'worklet') throw new RangeError(`nodeCounts: encoder must be 'worklet' or 'nodes', got ${JSON.stringify(encoder)}`);
   /** @type {Record<string, number>} */
   const counts = {
     bufferSources: bufferSourceCount(buffers),
@@ -59,7 +87,11 @@ export function nodeCounts({ buffers, paths, type, order, channels }) {
     pathGains: pathGainCount(paths),
     lowpasses: lowpassCount(paths),
     nfc: nfcCount(paths),
-    encoderGains: encoderGainCount(paths, channels),
+    encoderGains: encoderGainCount(paths, channels, encoder),
+    ...(encoder === 'worklet' ? {
+      encoderMergers: encoderMergerCount(paths, order, encoder),
+      encoderWorklets: encoderWorkletCount(paths, encoder),
+    } : {}),
     encoderBuses: encoderBusCount(channels),
     rotatorGains: rotatorGainCount(type, order),
     rotatorBuses: rotatorBusCount(channels),

@@ -6,9 +6,10 @@
 import { speakersFromScene } from '../acoustics/speakers.js';
 import { imagePaths } from '../acoustics/imageSources.js';
 import { reflectionLowpassHz } from '../acoustics/reflectionFilter.js';
-import { validateSettings, channelCount } from './settings.js';
+import { validateSettings, channelCount, defaultEncoder } from './settings.js';
 import { maxDelayFor } from './maxDelay.js';
 import { nodeCounts } from './nodeCounts.js';
+import { planNotes } from './planNotes.js';
 
 /** @typedef {import('../acoustics/types.js').RenderPlan} RenderPlan */
 /** @typedef {import('../acoustics/types.js').RenderSettings} RenderSettings */
@@ -18,10 +19,12 @@ import { nodeCounts } from './nodeCounts.js';
 /**
  * @param {Scene} scene normalised scene
  * @param {RenderSettings} settings
- * @returns {RenderPlan} deeply frozen (frame.js caches per plan)
+ * @returns {RenderPlan & {notes: string[]}} deeply frozen (frame.js caches per plan); `notes` states
+ *   every limit the plan applied (src/plan/planNotes.js)
  */
 export function makeRenderPlan(scene, settings) {
-  const s = validateSettings(settings);
+  const checked = validateSettings(settings);
+  const s = { ...checked, encoder: checked.encoder ?? defaultEncoder() };
   if (!scene || !scene.room) throw new TypeError('makeRenderPlan: expected a normalised scene with a room');
   const { speakers, buffers } = speakersFromScene(scene);
   const channels = channelCount(s.type, s.order);
@@ -44,7 +47,7 @@ export function makeRenderPlan(scene, settings) {
     }
   });
 
-  /** @type {RenderPlan} */
+  /** @type {RenderPlan & {notes: string[]}} */
   const plan = {
     settings: s,
     channels,
@@ -53,7 +56,8 @@ export function makeRenderPlan(scene, settings) {
     speakers,
     paths,
     maxDelay: maxDelayFor(scene.room, paths.map((p) => p.position)),
-    counts: nodeCounts({ buffers, paths, type: s.type, order: s.order, channels }),
+    counts: nodeCounts({ buffers, paths, type: s.type, order: s.order, channels, encoder: s.encoder }),
+    notes: planNotes({ room: scene.room, settings: s, speakers, paths }),
   };
   return deepFreeze(plan);
 }

@@ -26,13 +26,25 @@ export function channelCount(type, order) {
 }
 
 /**
+ * The encoder a plan gets when the settings name none. A plan is built before (and without) an
+ * audio context, so "the context has AudioWorklet" is judged by the realm: browsers expose
+ * AudioWorkletNode only where they run worklets (secure pages); Node has no global one, so Node
+ * callers (tests, the render CLI) get 'nodes' unless they ask for 'worklet' and load it.
+ * @returns {'worklet'|'nodes'}
+ */
+export function defaultEncoder() {
+  return typeof globalThis.AudioWorkletNode === 'function' ? 'worklet' : 'nodes';
+}
+
+/**
  * Checks settings and returns a frozen copy; throws a RangeError/TypeError naming the bad field.
+ * `encoder` may be left out: it stays undefined here and makeRenderPlan fills in defaultEncoder().
  * @param {RenderSettings} settings
  * @returns {Readonly<RenderSettings>}
  */
 export function validateSettings(settings) {
   if (!settings || typeof settings !== 'object') throw new TypeError('render settings must be an object {type, order, imageOrder, nfc}');
-  const { type, order, imageOrder, nfc } = settings;
+  const { type, order, imageOrder, nfc, encoder } = settings;
   const limits = ORDER_LIMITS[type];
   if (!limits || !Object.hasOwn(ORDER_LIMITS, type)) {
     throw new RangeError(`settings.type must be '3D', '2D' or 'mixed', got ${JSON.stringify(type)}`);
@@ -44,5 +56,8 @@ export function validateSettings(settings) {
     throw new RangeError(`settings.imageOrder must be 0, 1 or 2, got ${JSON.stringify(imageOrder)}`);
   }
   if (typeof nfc !== 'boolean') throw new TypeError(`settings.nfc must be true or false, got ${JSON.stringify(nfc)}`);
-  return Object.freeze({ type, order, imageOrder, nfc });
+  if (encoder !== undefined && encoder !== 'worklet' && encoder !== 'nodes') {
+    throw new RangeError(`settings.encoder must be 'worklet' or 'nodes', got ${JSON.stringify(encoder)}`);
+  }
+  return Object.freeze({ type, order, imageOrder, nfc, encoder });
 }

@@ -11,16 +11,18 @@ const energy = (x) => x.reduce((s, v) => s + v * v, 0);
 
 // Chromium's own OfflineAudioContext and standardized-audio-context's wrapper around it: the
 // engine builds every node from the context it is given, so both must work.
+// standardized-audio-context re-evaluates worklet modules from their source, which breaks ES module
+// imports inside processors: with it the engine runs its GainNode encoder and no NFC.
 const implementations = {
-  native: { OfflineAudioContext: globalThis.OfflineAudioContext, AudioWorkletNode: globalThis.AudioWorkletNode },
-  'standardized-audio-context': { OfflineAudioContext: sac.OfflineAudioContext, AudioWorkletNode: sac.AudioWorkletNode },
+  native: { OfflineAudioContext: globalThis.OfflineAudioContext, AudioWorkletNode: globalThis.AudioWorkletNode, encoder: 'worklet' },
+  'standardized-audio-context': { OfflineAudioContext: sac.OfflineAudioContext, AudioWorkletNode: sac.AudioWorkletNode, encoder: 'nodes' },
 };
 
-async function render(impl, objects, settings, poses, duration) {
-  const plan = planOf(sceneOf(objects), settings);
+async function render({ encoder, ...impl }, objects, settings, poses, duration) {
+  const plan = planOf(sceneOf(objects), { encoder, ...settings });
   return renderWalk({
     ...impl, sampleRate: RATE, plan, decoder: decoderFor(plan.settings.type, plan.settings.order), poses, duration, refRadius: 1.5,
-    prepare: plan.paths.some((p) => p.nfc) ? loadWorklets : undefined,
+    prepare: encoder === 'worklet' ? loadWorklets : undefined,
     loadBuffers: async (ctx) => plan.buffers.map(() => {
       const b = ctx.createBuffer(1, RATE, RATE);
       b.getChannelData(0)[0] = 1;
@@ -58,6 +60,7 @@ describe('engine in Chromium', () => {
     const plans = [planOf(scene, { type: '3D', order: 1 }), planOf(scene, { type: '3D', order: 2, imageOrder: 1 })];
     const buffer = ctx.createBuffer(1, RATE, RATE);
     buffer.getChannelData(0).fill(0.01);
+    await loadWorklets(ctx);
     const engine = new WalkEngine(ctx, { plan: plans[0], buffers: [buffer], decoder: decoderFor('3D', 1), volume: 0 });
     engine.start();
     for (let k = 1; k <= 20; k++) {

@@ -1,31 +1,37 @@
 /// <reference types="vite/client" />
-// Registers the project's AudioWorklet processors on a context, once per context.
+// Registers the project's AudioWorklet processors ('walkthrough-nfc', 'walkthrough-encoder') on a
+// context, once per context.
 //
-// Where the module comes from depends on the runtime:
-// - browser (Vite dev, Vite build, Vitest browser mode): `?worker&url` makes Vite bundle the
+// Where the modules come from depends on the runtime:
+// - browser (Vite dev, Vite build, Vitest browser mode): `?worker&url` makes Vite bundle each
 //   processor with its imports into one file and give its URL (in dev, a module URL whose imports
-//   the worklet resolves itself);
+//   the worklet resolves itself); the import strings must stay literal for Vite to see them;
 // - Node (node-web-audio-api): addModule() takes a file path and import()s it, so the processor's
 //   relative imports resolve from disk.
 
-const NFC_FILE = './nfc-processor.js';
+const FILES = ['./nfc-processor.js', './encoder-processor.js'];
 
 /** @type {WeakMap<object, Promise<void>>} */
 const loaded = new WeakMap();
+/** @type {WeakSet<object>} contexts whose load has finished */
+const ready = new WeakSet();
 
 function isNode() {
   return typeof process !== 'undefined' && !!(process.versions && process.versions.node) && typeof window === 'undefined';
 }
 
-/** @returns {Promise<string>} */
-async function nfcModuleUrl() {
+/** @returns {Promise<string[]>} */
+async function moduleUrls() {
   if (isNode()) {
     // The base is held in a variable so that Vite does not treat this as an asset reference.
     const base = import.meta.url;
-    return decodeURIComponent(new URL(NFC_FILE, base).pathname);
+    return FILES.map((f) => decodeURIComponent(new URL(f, base).pathname));
   }
-  const mod = await import('./nfc-processor.js?worker&url');
-  return mod.default;
+  const mods = await Promise.all([
+    import('./nfc-processor.js?worker&url'),
+    import('./encoder-processor.js?worker&url'),
+  ]);
+  return mods.map((m) => m.default);
 }
 
 /**
@@ -40,9 +46,23 @@ export function loadWorklets(ctx) {
   }
   let p = loaded.get(ctx);
   if (!p) {
-    p = nfcModuleUrl().then((url) => ctx.audioWorklet.addModule(url));
+    p = moduleUrls().then(async (urls) => {
+      // One after the other: node-web-audio-api starts its worklet thread on the first addModule.
+      for (const url of urls) await ctx.audioWorklet.addModule(url);
+      ready.add(ctx);
+    });
     loaded.set(ctx, p);
     p.catch(() => loaded.delete(ctx));
   }
   return p;
+}
+
+/**
+ * Whether loadWorklets(ctx) has finished: the engine checks it before it builds worklet nodes, so
+ * a missing load is reported as such rather than as the browser's "node name is not defined".
+ * @param {BaseAudioContext} ctx
+ * @returns {boolean}
+ */
+export function workletsLoaded(ctx) {
+  return !!ctx && ready.has(ctx);
 }

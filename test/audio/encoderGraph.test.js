@@ -1,0 +1,165 @@
+import { describe, it, expect } from 'vitest';
+import { sceneOf, mono, planOf } from './helpers/scenes.js';
+import { decoderFor, fakeBuffersFor } from './helpers/engineKit.js';
+import { FakeContext } from './fakeContext.js';
+import { WalkEngine } from '../../src/audio/engine.js';
+import { nodeCounts } from '../../src/plan/nodeCounts.js';
+import { makeRenderPlan } from '../../src/plan/renderPlan.js';
+
+/** The recording context, with a message port on its worklet nodes (the encoder talks through it). */
+class PortContext extends FakeContext {
+  constructor() {
+    super();
+    const Base = this.AudioWorkletNode;
+    /** @type {{node:any, msg:any}[]} */
+    const messages = (this.messages = []);
+    this.AudioWorkletNode = class extends Base {
+      constructor(c, name, options) {
+        super(c, name, options);
+        this.port = { postMessage: (msg) => messages.push({ node: this, msg }) };
+      }
+    };
+  }
+}
+
+function engineFor(plan) {
+  const ctx = new PortContext();
+  const engine = new WalkEngine(/** @type {any} */ (ctx), {
+    plan, buffers: fakeBuffersFor(ctx, plan), decoder: decoderFor(plan.settings.type, plan.settings.order),
+    AudioWorkletNode: /** @type {any} */ (ctx.AudioWorkletNode), refRadius: 1.5,
+  });
+  return { ctx, engine };
+}
+
+const arrayObject = {
+  type: 'fourChannelArray', name: 'arr', center: { x: 7, y: 6 }, centerDistance: 0.5, directivity: 0.5,
+  gain: 1, file: 'four.wav', channelMapping: { speaker1: 1, speaker2: 2, speaker3: 3, speaker4: 4 },
+};
+const scene = sceneOf([
+  mono({ name: 'a', position: { x: 2, y: 7, z: 1.2 }, NFC: 1 }),
+  mono({ name: 'b', position: { x: 8, y: 2, z: 2 }, file: 'other.wav' }),
+  arrayObject,
+]);
+const kinds = (engine) => { const c = engine.nodeCounts(); delete c.total; return c; };
+const planKinds = (plan) => Object.fromEntries(Object.entries(plan.counts).filter(([k, v]) => k !== 'total' && v > 0));
+const W = { encoder: 'worklet' };
+
+describe('engine graph with the encoder worklet', () => {
+  for (const settings of [
+    { type: '3D', order: 0, imageOrder: 0, nfc: false },
+    { type: '3D', order: 1, imageOrder: 1, nfc: true },
+    { type: '3D', order: 4, imageOrder: 0, nfc: true },
+    { type: '2D', order: 5, imageOrder: 2, nfc: false },
+    { type: 'mixed', order: 3, imageOrder: 1, nfc: true },
+  ]) {
+    it(`builds exactly the plan's node counts for ${settings.type} order ${settings.order}, images ${settings.imageOrder}, NFC ${settings.nfc}`, () => {
+      const plan = planOf(scene, { ...settings, ...W });
+      const { ctx, engine } = engineFor(plan);
+      expect(kinds(engine)).toEqual(planKinds(plan));
+      expect(ctx.nodes.length - 1).toBe(plan.counts.total);
+    });
+  }
+
+  it('counts by hand: 3D order 4, first-order images, NFC on one object', () => {
+    const plan = planOf(scene, { type: '3D', order: 4, imageOrder: 1, nfc: true, ...W });
+    // 6 speakers x 7 paths = 42; object a's 7 paths have NFC: 5 lanes each (degrees 0..4), the
+    // other 35 one lane each: 70 lanes in mergers of 32, 32, 6. No encoder GainNodes at all.
+    expect(plan.paths.length).toBe(42);
+    expect(plan.counts.encoderGains).toBe(0);
+    expect(plan.counts.encoderMergers).toBe(3);
+    expect(plan.counts.encoderWorklets).toBe(1);
+    const nodes = nodeCounts({ buffers: plan.buffers, paths: plan.paths, type: '3D', order: 4, channels: 25 });
+    expect(nodes.total - plan.counts.total).toBe(42 * 25 - 3 - 1);
+    const { ctx } = engineFor(plan);
+    const worklet = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
+    expect(worklet.options.numberOfInputs).toBe(3);
+    expect(worklet.options.numberOfOutputs).toBe(25);
+    expect(worklet.options.channelCount).toBe(32);
+    expect(worklet.options.channelCountMode).toBe('explicit');
+    expect(worklet.options.channelInterpretation).toBe('discrete');
+    expect(ctx.nodes.filter((n) => n.kind === 'merger').map((m) => m.inputs).sort()).toEqual([32, 32, 6]);
+  });
+
+  it('routes NFC output n to a lane that feeds exactly the degree-n channels', () => {
+    const plan = planOf(scene, { type: '3D', order: 2, imageOrder: 0, nfc: true, ...W });
+    const { ctx } = engineFor(plan);
+    const enc = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
+    const nfc = ctx.nodes.find((n) => n.name === 'walkthrough-nfc');
+    const merger = ctx.nodes.find((n) => n.kind === 'merger');
+    const lanes = enc.options.processorOptions.laneChannels;
+    const byOutput = nfc.connections.map((c) => ({ n: c.output, lane: c.input, dest: c.dest }));
+    expect(byOutput.map((b) => b.n).sort()).toEqual([0, 1, 2]);
+    const acnOfDegree = [[0], [1, 2, 3], [4, 5, 6, 7, 8]];
+    for (const { n, lane, dest } of byOutput) {
+      expect(dest).toBe(merger);
+      expect(lanes[lane]).toEqual(acnOfDegree[n]);
+    }
+    // Plain paths: one lane into all 9 channels; every worklet output c feeds its own bus.
+    expect(lanes.filter((l) => l.length === 9).length).toBe(plan.paths.length - 1);
+    expect(enc.connections.map((c) => c.output).sort((a, b) => a - b)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8]);
+  });
+
+  it('sends only finite frames and gains, also for NaN poses, and ramps within 20 ms of a tick', () => {
+    const plan = planOf(scene, { type: '3D', order: 3, imageOrder: 1, nfc: true, ...W });
+    const { ctx, engine } = engineFor(plan);
+    engine.start(0);
+    for (let k = 1; k <= 20; k++) {
+      ctx.currentTime = k * 0.01;
+      engine.setPose({ x: k % 3 ? 5 + 0.1 * k : NaN, y: 5, z: 1.6, yaw: k % 4 ? 0.1 * k : Infinity, pitch: NaN, roll: 0 });
+      engine.tick();
+    }
+    const points = ctx.messages.filter((m) => m.msg.type === 'points');
+    expect(points.length).toBeGreaterThan(10);
+    for (const { msg } of points) {
+      expect(msg.values.length).toBe(msg.frames.length * plan.paths.length * 16);
+      expect(msg.values.every(Number.isFinite)).toBe(true);
+      expect(msg.frames.every(Number.isFinite)).toBe(true);
+    }
+    // The last tick at 0.2 s: its ramp ends 20 ms later, at frame 0.22 x 48000.
+    expect(points.at(-1).msg.frames.at(-1)).toBeCloseTo(0.22 * 48000, 6);
+    expect(ctx.valueWrites.length).toBe(0);
+    expect(ctx.nonFinite).toEqual([]);
+  });
+
+  it('leaves the node count unchanged after 100 switches, also between encoder modes, and stops every old worklet', () => {
+    const plans = [
+      planOf(scene, { type: '3D', order: 1, ...W }), planOf(scene, { type: '3D', order: 3, imageOrder: 1, encoder: 'nodes' }),
+      planOf(scene, { type: '2D', order: 7, nfc: true, ...W }), planOf(scene, { type: '3D', order: 1, imageOrder: 2, nfc: true, ...W }),
+      planOf(scene, { type: '3D', order: 1, imageOrder: 2, nfc: true, encoder: 'nodes' }),
+    ];
+    const { ctx, engine } = engineFor(plans[0]);
+    engine.start(0);
+    let t = 0;
+    for (let k = 1; k <= 100; k++) {
+      const plan = plans[k % plans.length];
+      ctx.currentTime = (t += 0.03);
+      engine.setPlan(plan, { decoder: decoderFor(plan.settings.type, plan.settings.order) });
+      engine.tick();
+    }
+    ctx.currentTime = t + 1;
+    expect(engine.tick()).toBe(false);
+    const final = plans[100 % plans.length];
+    expect(kinds(engine)).toEqual(planKinds(final));
+    const wired = [...ctx.connectedNodes()].filter((n) => n.kind !== 'destination');
+    expect(wired.length).toBe(final.counts.total);
+    const encoders = ctx.nodes.filter((n) => n.name === 'walkthrough-encoder');
+    const stopped = new Set(ctx.messages.filter((m) => m.msg.type === 'dispose').map((m) => m.node));
+    // Every encoder worklet but the live one was told to stop.
+    const live = encoders.filter((n) => !stopped.has(n));
+    expect(encoders.length).toBeGreaterThan(40);
+    expect(live.length).toBe(final.settings.encoder === 'worklet' ? 1 : 0);
+  });
+
+  it('takes the encoder from the settings, checks it, and defaults to nodes where there is no AudioWorkletNode', () => {
+    expect(planOf(scene, {}).settings.encoder).toBe(typeof globalThis.AudioWorkletNode === 'function' ? 'worklet' : 'nodes');
+    expect(planOf(scene, W).settings.encoder).toBe('worklet');
+    expect(() => makeRenderPlan(scene, /** @type {any} */ ({ type: '3D', order: 1, imageOrder: 0, nfc: false, encoder: 'gpu' })))
+      .toThrow(/settings.encoder must be 'worklet' or 'nodes', got "gpu"/);
+    expect(() => nodeCounts(/** @type {any} */ ({ buffers: [], paths: [], type: '3D', order: 1, channels: 4, encoder: 'x' }))).toThrow(/encoder must be/);
+    // A worklet plan without a worklet class is refused with the fix in the message.
+    const ctx = new PortContext();
+    const plan = planOf(scene, W);
+    expect(() => new WalkEngine(/** @type {any} */ (ctx), { plan, buffers: fakeBuffersFor(ctx, plan), decoder: decoderFor('3D', 1) }))
+      .toThrow(/encoder 'worklet' needs the context's AudioWorkletNode class/);
+  });
+});
