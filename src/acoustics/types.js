@@ -63,6 +63,7 @@
  * @property {PathPlan[]} paths
  * @property {number} maxDelay      seconds: the DelayNodes' maxDelayTime
  * @property {Record<string, number>} counts  nodes the graph will build, by kind (see src/plan/)
+ * @property {string[]} notes       what the plan clamped or simplified, for users (src/plan/planNotes.js)
  */
 
 /**

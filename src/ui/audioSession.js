@@ -240,6 +240,9 @@ export class AudioSession {
     };
   }
 
+  /** @returns {string[]} the engine's runtime clamps so far (listener on a source, NFC distance, …) */
+  notes() { return this.engine ? this.engine.notes.list() : []; }
+
   /** @returns {{left:number, right:number}} RMS after the decoder, for the test hook */
   levels() {
     // A suspended context's analysers keep showing their last block: silence is the truth then.

@@ -7,6 +7,7 @@ export class StatusLine {
     this.el = el;
     this.last = 0;
     this.text = '';
+    this.notesKey = '';
   }
 
   /** @param {any} app the App (duck-typed to keep this module free of the controller) */
@@ -26,5 +27,27 @@ export class StatusLine {
     const line2 = `${set.type} N=${set.order}, images ${set.imageOrder}, ${set.decoder}${set.maxRE ? ' max-rE' : ''}${set.nfc ? ', NFC' : ''} — listener (${p.x.toFixed(2)}, ${p.y.toFixed(2)}) m, heading ${(p.yaw * 180 / Math.PI).toFixed(0)}°`;
     const text = `${line1}\n${line2}`;
     if (text !== this.text) { this.text = text; this.el.textContent = text; }
+    this.showNotes(app);
+  }
+
+  /**
+   * What the renderer clamped or simplified (the plan's notes, then the engine's), as plain text.
+   * @param {any} app
+   */
+  showNotes(app) {
+    const doc = this.el.ownerDocument;
+    const box = doc.getElementById('notes');
+    if (!box) return;
+    const notes = [...(app.plan?.notes ?? []), ...app.session.notes()];
+    const key = notes.join('\n');
+    if (key === this.notesKey) return;
+    this.notesKey = key;
+    box.hidden = notes.length === 0;
+    doc.getElementById('notes-summary').textContent = `Renderer notes (${notes.length}): what was clamped or simplified`;
+    doc.getElementById('notes-list').replaceChildren(...notes.map((n) => {
+      const li = doc.createElement('li');
+      li.textContent = n;
+      return li;
+    }));
   }
 }
