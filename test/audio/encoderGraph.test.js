@@ -6,24 +6,8 @@ import { WalkEngine } from '../../src/audio/engine.js';
 import { nodeCounts } from '../../src/plan/nodeCounts.js';
 import { makeRenderPlan } from '../../src/plan/renderPlan.js';
 
-/** The recording context, with a message port on its worklet nodes (the encoder talks through it). */
-class PortContext extends FakeContext {
-  constructor() {
-    super();
-    const Base = this.AudioWorkletNode;
-    /** @type {{node:any, msg:any}[]} */
-    const messages = (this.messages = []);
-    this.AudioWorkletNode = class extends Base {
-      constructor(c, name, options) {
-        super(c, name, options);
-        this.port = { postMessage: (msg) => messages.push({ node: this, msg }) };
-      }
-    };
-  }
-}
-
 function engineFor(plan) {
-  const ctx = new PortContext();
+  const ctx = new FakeContext();
   const engine = new WalkEngine(/** @type {any} */ (ctx), {
     plan, buffers: fakeBuffersFor(ctx, plan), decoder: decoderFor(plan.settings.type, plan.settings.order),
     AudioWorkletNode: /** @type {any} */ (ctx.AudioWorkletNode), refRadius: 1.5,
@@ -157,7 +141,7 @@ describe('engine graph with the encoder worklet', () => {
       .toThrow(/settings.encoder must be 'worklet' or 'nodes', got "gpu"/);
     expect(() => nodeCounts(/** @type {any} */ ({ buffers: [], paths: [], type: '3D', order: 1, channels: 4, encoder: 'x' }))).toThrow(/encoder must be/);
     // A worklet plan without a worklet class is refused with the fix in the message.
-    const ctx = new PortContext();
+    const ctx = new FakeContext();
     const plan = planOf(scene, W);
     expect(() => new WalkEngine(/** @type {any} */ (ctx), { plan, buffers: fakeBuffersFor(ctx, plan), decoder: decoderFor('3D', 1) }))
       .toThrow(/encoder 'worklet' needs the context's AudioWorkletNode class/);

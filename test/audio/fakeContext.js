@@ -63,6 +63,8 @@ export class FakeContext {
     this.valueWrites = [];
     this.nonFinite = [];
     this.destination = new FakeNode(this, 'destination');
+    /** @type {{node:any, msg:any}[]} messages posted to worklet ports */
+    const messages = (this.messages = []);
     const ctx = this;
     /** a constructor bound to this context, like node-web-audio-api's AudioWorkletNode */
     this.AudioWorkletNode = class extends FakeNode {
@@ -72,6 +74,7 @@ export class FakeContext {
         this.name = name;
         this.options = options;
         this.parameters = new Map([['distance', new FakeParam(c, 1)]]);
+        this.port = { postMessage: (msg) => messages.push({ node: this, msg }) };
       }
     };
   }
