@@ -1,0 +1,17 @@
+// Estimated render-thread load of a plan, from the benchmark's cost model (src/ui/costModel.json,
+// made by scripts/cost-model.js): Chromium exposes no render capacity, and a user choosing image
+// order 2 for 32 sources wants to know before the audio breaks up.
+import costModel from './costModel.json';
+
+/**
+ * @param {{paths:number, channels:number, encoder?:string}} graph
+ * @param {number} sampleRate Hz
+ * @param {{model: Record<string, {a:number, b:number}>}} [cost]
+ * @returns {number|null} fraction of one core, or null when the model has no row for the encoder
+ */
+export function estimateLoad(graph, sampleRate, cost = costModel) {
+  const m = cost.model[graph.encoder || 'nodes'] || cost.model.nodes;
+  if (!m || !(sampleRate > 0)) return null;
+  const quantumUs = (128 / sampleRate) * 1e6;
+  return (graph.paths * (m.a + m.b * graph.channels)) / quantumUs;
+}
