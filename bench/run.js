@@ -14,7 +14,7 @@ import { machineInfo } from './lib/machine.js';
 import { peakRss } from './lib/cpuProbe.js';
 import { reportMarkdown } from './lib/reportMd.js';
 import { chartSvg } from './lib/svgChart.js';
-import { pruningRows, countRows } from './lib/pruning.js';
+import { pruningRows, countRows, encoderRows, silenceRow } from './lib/pruning.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = resolve(here, '..');
@@ -22,6 +22,22 @@ const quick = process.argv.includes('--quick');
 const lim = modeLimits(quick);
 const HARD_LIMIT_MS = quick ? 170_000 : 540_000;
 const t0 = Date.now();
+// The sample-by-sample encoder check: walking, reflections, NFC lanes — every route through eq. (1).
+const ENCODER_CHECK = { type: '3D', order: 3, imageOrder: 1, nfc: true, K: 4, duration: 0.5 };
+const ENCODER_TOLERANCE = 1e-4;
+const SILENCE_CASE = { type: '3D', order: 3, imageOrder: 1, nfc: true, K: 4, soundSeconds: 1 };
+
+/**
+ * Settings the GainNode encoder is measured at (a subset of the worklet's).
+ * @param {boolean} q quick
+ * @param {0|1|2} io
+ * @returns {import('./lib/grid.js').Layout[]}
+ */
+function nodesLayouts(q, io) {
+  if (q) return io === 0 ? [{ type: '3D', order: 4 }] : [];
+  if (io === 0) return [{ type: '3D', order: 1 }, { type: '3D', order: 3 }, { type: '3D', order: 4 }, { type: '2D', order: 15 }, { type: 'mixed', order: 10 }];
+  return io === 1 ? [{ type: '3D', order: 3 }] : [];
+}
 const log = (m) => console.log(m);
 
 const hard = setTimeout(() => {
@@ -92,17 +108,20 @@ async function main() {
     /** @type {import('./lib/sweep.js').SweepSetting[]} */
     const settings = [];
     // By image order, baselines next to ours: if the time budget runs out, image order 2 goes first.
+    // The GainNode encoder (the default where there is no AudioWorklet) for comparison, at a few of
+    // the same settings: its node count makes it the slow sweep.
     for (const io of /** @type {(0|1|2)[]} */ ([0, 1, 2])) {
       for (const l of layouts) {
         if (quick && io > 0 && !(l.type === '3D' && l.order === 4)) continue;
-        settings.push({ engine: 'ours', ...l, imageOrder: io });
+        settings.push({ engine: 'ours', ...l, imageOrder: io, encoder: 'worklet' });
       }
       if (io === 0 || !quick) settings.push({ engine: 'panner', type: '3D', order: 1, imageOrder: io });
       if (io === 0) for (const order of [1, 3]) settings.push({ engine: 'resonance', type: '3D', order, imageOrder: 0 });
+      for (const l of nodesLayouts(quick, io)) settings.push({ engine: 'ours', ...l, imageOrder: io, encoder: 'nodes' });
     }
     // Pruning rows: the same scene with NFC on every object, and with the listener standing still.
     /** @type {import('./lib/sweep.js').SweepSetting} */
-    const pruneSetting = { engine: 'ours', type: '3D', order: 3, imageOrder: 0 };
+    const pruneSetting = { engine: 'ours', type: '3D', order: 3, imageOrder: 0, encoder: 'worklet' };
     const pruneKs = quick ? [1, 16] : [1, 4, 16];
     R.sweeps = [];
     for (const s of settings) {
@@ -118,6 +137,29 @@ async function main() {
     for (const s of extra) {
       log(`sweep: ours 3D N=3 io=0${s.nfc ? ' NFC' : ''}${s.still ? ' still' : ''}`);
       R.sweeps.push(await runSweep(session, s, pruneKs, lim, { ...sctx, deadline: deadline + (quick ? 8_000 : 30_000) }));
+    }
+
+    log(`encoders: worklet against GainNodes, sample by sample… (${((Date.now() - t0) / 1000).toFixed(0)} s)`);
+    const check = await must('encoderCheck', { ...ENCODER_CHECK, timeoutMs: 60_000 }, 120_000);
+    if (check) {
+      R.encoderCheck = check;
+      log(`  max |worklet − nodes| = ${check.maxDiff.toExponential(2)} (peak ${check.peak.toFixed(3)}); without waiting for the worklet: ${check.maxDiffNoSync.toExponential(2)}`);
+      if (check.encoders.worklet !== 'worklet' || check.encoders.nodes !== 'nodes') errors.push(`encoder check: asked for worklet/nodes, built ${JSON.stringify(check.encoders)}`);
+      if (!(check.peak > 1e-3)) errors.push(`encoder check: the output is silent (peak ${check.peak})`);
+      if (!(check.maxDiff <= ENCODER_TOLERANCE)) errors.push(`encoder check: worklet and GainNode encoders differ by ${check.maxDiff} (> ${ENCODER_TOLERANCE})`);
+    }
+
+    log(`silence after sound (denormals)… (${((Date.now() - t0) / 1000).toFixed(0)} s)`);
+    R.silence = [];
+    for (const encoder of /** @type {const} */ (['worklet', 'nodes'])) {
+      const spec = { ...SILENCE_CASE, encoder, duration: SILENCE_CASE.soundSeconds + 0.5 + (quick ? 2 : 5), timeoutMs: 90_000 };
+      const r = await session.call('silence', spec, 120_000);
+      if (!r.ok) { errors.push(`silence: ${r.error}`); continue; }
+      const row = silenceRow(r.value, r.cpuMs ?? null, r.cpuMarks ?? {});
+      R.silence.push(row);
+      if (!r.value.peakOk) errors.push(`silence (${encoder}): the output is silent or not finite`);
+      if (!Number.isFinite(r.value.silentPeak)) errors.push(`silence (${encoder}): non-finite output during the silence`);
+      log(`  ${encoder}: sound ${row.soundMsPerSecond?.toFixed(1) ?? '–'} ms CPU per audio second, silence ${row.silenceMsPerSecond?.toFixed(1) ?? '–'} (ratio ${row.ratio?.toFixed(2) ?? '–'}), ${row.subnormal} subnormal samples`);
     }
 
     log('node counts…');
@@ -162,6 +204,7 @@ async function main() {
   R.ratios = ratios(R.capacity);
   R.pruning = pruningRows(R);
   R.counts = countRows(R);
+  R.encoders = encoderRows(R.capacity);
   R.elapsedS = (Date.now() - t0) / 1000;
 
   const dir = join(here, 'results');

@@ -9,7 +9,8 @@
 //   LSD        RMS over third-octave bands 125 Hz - 16 kHz of the level difference, both ears, dB.
 // Sphere: means weighted by each direction's solid angle (Voronoi cells, src/hrtf/decoder/
 // quadrature.js). Horizontal: the 56 directions at elevation 0, weighted by azimuth spacing.
-// Writes reports/accuracy.md and reports/accuracy.svg.
+// Writes reports/accuracy.md, reports/accuracy.svg and reports/accuracy.json (the same rows, for
+// scripts/report-tradeoff.js).
 
 import { readFile, writeFile, mkdir } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
@@ -18,6 +19,7 @@ import { designDecoder } from '../src/hrtf/design.js';
 import { shBasis } from '../src/ambisonics/sh.js';
 import { gridWeights } from '../src/hrtf/decoder/quadrature.js';
 import { ildDb, itdSeconds, thirdOctaveCentres, bandEnergies, logSpectralDistanceDb } from '../src/dsp/binauralCues.js';
+import { esc, niceCeil } from '../bench/lib/svgKit.js';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
 const HRTF = 'hrtf/FHK_HRIR_L2354.sofa';
@@ -98,7 +100,17 @@ async function main() {
   await mkdir(root + 'reports', { recursive: true });
   await writeFile(root + 'reports/accuracy.md', markdown(rows, set, horizontal.length));
   await writeFile(root + 'reports/accuracy.svg', svg(rows));
-  process.stdout.write('wrote reports/accuracy.md and reports/accuracy.svg\n');
+  await writeFile(root + 'reports/accuracy.json', `${JSON.stringify(jsonRows(rows, set), null, 1)}\n`);
+  process.stdout.write('wrote reports/accuracy.md, reports/accuracy.svg and reports/accuracy.json\n');
+}
+
+// Errors keyed by name, so readers do not depend on the order of the arrays above.
+function jsonRows(rows, set) {
+  const named = (a) => ({ ildDb: a[0], itdUs: a[1], lsdDb: a[2] });
+  return {
+    hrtf: HRTF, directions: set.count, taps: set.length, sampleRate: set.sampleRate,
+    rows: rows.map((r) => ({ type: r.type, order: r.order, channels: r.channels, method: r.method, maxRE: r.maxRE, sphere: named(r.sphere), horizontal: named(r.horizontal) })),
+  };
 }
 
 function markdown(rows, set, nH) {
@@ -133,7 +145,6 @@ function markdown(rows, set, nH) {
 
 // --- a small SVG line-chart writer: 2 rows (sphere, horizontal) x 3 metrics ---------------------
 
-const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;');
 const COLOURS = { '3D': '#1f77b4', '2D': '#d62728', mixed: '#2ca02c' };
 
 function svg(rows) {
@@ -179,13 +190,6 @@ function svg(rows) {
   out.push(`<text x="${lx}" y="${ly + 4}">solid = magls, dashed = vls; thick = maxRE off, thin = maxRE on</text>`);
   out.push('</svg>');
   return out.join('\n') + '\n';
-}
-
-function niceCeil(v) {
-  if (!(v > 0)) return 1;
-  const p = 10 ** Math.floor(Math.log10(v));
-  for (const m of [1, 2, 2.5, 5, 10]) if (m * p >= v) return m * p;
-  return 10 * p;
 }
 
 main().catch((e) => {

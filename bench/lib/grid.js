@@ -28,26 +28,32 @@ export const channelsOf = (l) => (l.type === '3D' ? (l.order + 1) ** 2 : l.type 
 export function modeLimits(quick) {
   return quick
     ? { runs: 3, targetCpuMs: 80, maxRunCpuMs: 300, minQuanta: 40, maxSeconds: 1, maxNodes: 20000, budgetMs: 42_000 }
-    : { runs: 3, targetCpuMs: 120, maxRunCpuMs: 800, minQuanta: 60, maxSeconds: 3, maxNodes: 60000, budgetMs: 225_000 };
+    : { runs: 3, targetCpuMs: 120, maxRunCpuMs: 800, minQuanta: 60, maxSeconds: 3, maxNodes: 60000, budgetMs: 245_000 };
 }
 
 /**
  * First guess of render-thread µs per quantum before anything is measured: ~1.5 µs per node whose
  * parameters ramp (a walking listener keeps every path gain ramping), plus the decoder's convolvers.
+ * The worklet encoder replaces a path's (N+1)² ramping gains by one multiply-add loop per channel,
+ * guessed at a third of a ramping GainNode per channel.
  * @param {'ours'|'panner'|'resonance'} engine
  * @param {number} paths
  * @param {number} channels
+ * @param {'worklet'|'nodes'|null} [encoder]
  */
-export function guessUsPerQuantum(engine, paths, channels) {
+export function guessUsPerQuantum(engine, paths, channels, encoder = 'nodes') {
   if (engine === 'panner') return 10 + 10 * paths;
-  return 20 + 10 * channels + paths * 1.5 * (channels + 3);
+  const perChannel = encoder === 'worklet' ? 0.5 : 1.5;
+  return 20 + 10 * channels + paths * (4.5 + perChannel * channels);
 }
 
 /**
- * Nodes one path adds (for the node cap): delay, gain, low-pass on reflections, one gain per channel.
+ * Nodes one path adds (for the node cap): delay, gain, low-pass on reflections, and one gain per
+ * channel with the GainNode encoder or a share of a 32-lane merger with the worklet.
  * @param {number} channels
+ * @param {'worklet'|'nodes'|null} [encoder]
  */
-export const nodesPerPath = (channels) => channels + 3;
+export const nodesPerPath = (channels, encoder = 'nodes') => (encoder === 'worklet' ? 4 : channels + 3);
 
 /**
  * Audio length for a case whose cost per quantum is predicted, or a reason to skip it.

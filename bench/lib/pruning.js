@@ -1,5 +1,7 @@
 // The "leave out what is not needed" rows: what the plan's pruning saves, measured on the same
-// scene, and the built graph checked against plan.counts.
+// scene, and the built graph checked against plan.counts. Also the two encoders side by side and
+// the cost of silence after sound.
+import { encoderOf } from './sweep.js';
 
 const us = (p) => (p && p.usPerQuantum > 0 ? p.usPerQuantum : null);
 const fmt = (v, unit) => (v == null ? '–' : `${v.toFixed(0)} ${unit}`);
@@ -7,7 +9,7 @@ const fmt = (v, unit) => (v == null ? '–' : `${v.toFixed(0)} ${unit}`);
 /** @param {any} R */
 export function pruningRows(R) {
   const find = (pred, K) => R.sweeps.find((s) => pred(s.setting))?.points.find((p) => p.K === K);
-  const base = (s) => s.engine === 'ours' && s.type === '3D' && s.order === 3 && !s.nfc && !s.still;
+  const base = (s) => s.engine === 'ours' && encoderOf(s) === 'worklet' && s.type === '3D' && s.order === 3 && !s.nfc && !s.still;
   const rows = [];
   const K = 16;
   const add = (what, a, b) => {
@@ -37,4 +39,44 @@ export function countRows(R) {
   for (const s of R.startup ?? []) rows.push({ label: `${s.scene} (${s.settings.type} N=${s.settings.order}, io ${s.settings.imageOrder}, NFC ${s.settings.nfc})`, paths: s.paths, planned: s.planCounts.total, built: s.builtCounts.total, match: s.countsMatch });
   for (const c of R.countCases ?? []) rows.push({ label: `synthetic K=${c.K} ${c.type} N=${c.order} io=${c.imageOrder} NFC ${c.nfc}`, paths: c.paths, planned: c.planCounts.total, built: c.builtCounts.total, match: c.countsMatch });
   return rows;
+}
+
+/**
+ * Every setting measured with both encoders: the GainNode encoder's cost and capacity next to the
+ * worklet's.
+ * @param {any[]} caps  from capacities()
+ */
+export function encoderRows(caps) {
+  const plain = (s) => s.engine === 'ours' && !s.nfc && !s.still;
+  const same = (a, b) => a.type === b.type && a.order === b.order && a.imageOrder === b.imageOrder;
+  return caps.filter((c) => plain(c.setting) && encoderOf(c.setting) === 'nodes').map((n) => {
+    const w = caps.find((c) => plain(c.setting) && encoderOf(c.setting) === 'worklet' && same(c.setting, n.setting));
+    const s = n.setting;
+    return {
+      label: `${s.type} N=${s.order}, image order ${s.imageOrder}`,
+      setting: { type: s.type, order: s.order, imageOrder: s.imageOrder },
+      workletUsPerPath: w?.usPerPathQuantum ?? null,
+      nodesUsPerPath: n.usPerPathQuantum,
+      workletPaths: w?.pathsAtRealTime ?? null,
+      nodesPaths: n.pathsAtRealTime,
+      pathsRatio: w?.pathsAtRealTime != null && n.pathsAtRealTime ? w.pathsAtRealTime / n.pathsAtRealTime : null,
+    };
+  });
+}
+
+/**
+ * Render-thread CPU per audio second while sound plays and during the silence after it.
+ * @param {any} v  the page's runSilence result
+ * @param {number|null} cpuMs  start probe to end probe
+ * @param {Record<string, number>} marks  start probe to each named probe, ms
+ */
+export function silenceRow(v, cpuMs, marks) {
+  const sound = marks.soundEnd != null && v.soundSpan > 0 ? marks.soundEnd / v.soundSpan : null;
+  const silence = cpuMs != null && marks.silence != null && v.silenceSpan > 0 ? (cpuMs - marks.silence) / v.silenceSpan : null;
+  return {
+    encoder: v.encoder, paths: v.paths, soundSeconds: v.soundSpan, silenceSeconds: v.silenceSpan,
+    soundMsPerSecond: sound, silenceMsPerSecond: silence,
+    ratio: sound != null && silence != null && sound > 0 ? silence / sound : null,
+    subnormal: v.subnormal, silentPeak: v.silentPeak,
+  };
 }

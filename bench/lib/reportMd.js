@@ -31,6 +31,18 @@ export function reportMarkdown(R) {
     R.ratios.map((r) => [r.label, f(r.vsPannerPaths, 2), f(r.vsResonance1Objects, 2), f(r.vsResonance3Objects, 2)])));
   out.push('');
 
+  out.push('### Worklet encoder against GainNode encoder', '');
+  out.push('The same settings, scene and walk with `settings.encoder` = `worklet` (the default in browsers) and `nodes` (a GainNode per path and channel).', '');
+  out.push(table(['setting', 'worklet µs/path/q', 'GainNodes µs/path/q', 'worklet paths at RT', 'GainNodes paths at RT', 'worklet / GainNodes (paths)'],
+    (R.encoders ?? []).map((e) => [e.label, f(e.workletUsPerPath, 2), f(e.nodesUsPerPath, 2), f(e.workletPaths), f(e.nodesPaths), f(e.pathsRatio, 2)])));
+  out.push('');
+  const c = R.encoderCheck;
+  if (c) {
+    const s = c.spec;
+    out.push(`Same output: K=${s.K} objects, ${s.type} N=${s.order}, image order ${s.imageOrder}, NFC ${s.nfc ? 'on' : 'off'}, walking, ${s.duration} s: max |worklet − GainNodes| = ${c.maxDiff.toExponential(2)} `
+      + `(output peak ${f(c.peak, 3)}). The same worklet render without any \`engine.sync()\` (neither before \`startRendering()\` nor at the ticks): ${c.maxDiffNoSync.toExponential(2)}`
+      + (c.maxDiffNoSync > 1e-4 ? ' — its gains arrived after the quanta they were meant for.' : ' — in this run the port messages happened to arrive in time anyway; the wait is what guarantees it.'), '');
+  }
   out.push('## Sweeps (median of runs; spread = (max − min) / median)', '');
   const rows = [];
   for (const sw of R.sweeps) {
@@ -43,6 +55,12 @@ export function reportMarkdown(R) {
 
   out.push('## Leave out what is not needed', '');
   out.push(table(['comparison', 'without', 'with', 'saved'], R.pruning.map((p) => [p.what, p.without, p.with, p.saved])), '');
+  if (R.silence?.length) {
+    out.push('### Silence after sound (denormals)', '');
+    out.push('One render: noise, then silence. Render-thread CPU per audio second while the sound plays and from 0.5 s after it stops (tails rung out) to the end; if filter state decayed into subnormal floats, the silence would cost more. Listener standing still, as `test/extreme/denormal-bench.js` (the Node-side version).', '');
+    out.push(table(['encoder', 'paths', 'sound s', 'silence s', 'sound: ms CPU / s', 'silence: ms CPU / s', 'silence / sound', 'subnormal output samples', 'peak during silence'],
+      R.silence.map((r) => [r.encoder, r.paths, f(r.soundSeconds, 2), f(r.silenceSeconds, 2), f(r.soundMsPerSecond, 1), f(r.silenceMsPerSecond, 1), f(r.ratio, 2), r.subnormal, r.silentPeak === 0 ? '0' : r.silentPeak.toExponential(1)])), '');
+  }
   out.push('### Built graph = plan.counts', '');
   out.push(table(['scene / setting', 'paths', 'planned nodes', 'built nodes', 'match'],
     R.counts.map((c) => [c.label, c.paths, c.planned, c.built, c.match ? 'yes' : '**MISMATCH**'])), '');

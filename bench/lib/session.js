@@ -56,7 +56,8 @@ export class BenchSession {
    * @param {string} name  window.bench method
    * @param {unknown} arg
    * @param {number} timeoutMs
-   * @returns {Promise<{ok:boolean, value?:any, cpuMs?:number|null, error?:string}>}  ok false: error says why
+   * @returns {Promise<{ok:boolean, value?:any, cpuMs?:number|null, cpuMarks?:Record<string, number>, error?:string}>}
+   *   ok false: error says why; cpuMarks: render-thread CPU ms from the "start" probe to each other probe
    */
   async call(name, arg, timeoutMs) {
     this.snaps = {};
@@ -72,7 +73,10 @@ export class BenchSession {
     if (!r.ok) return r;
     const { start, end } = this.snaps;
     const cpuMs = this.cpuAvailable && start && end && start.size + end.size > 0 ? cpuMsBetween(start, end) : null;
-    return { ok: true, value: r.value, cpuMs };
+    /** @type {Record<string, number>} */
+    const cpuMarks = {};
+    if (cpuMs !== null) for (const [name, snap] of Object.entries(this.snaps)) if (name !== 'start') cpuMarks[name] = cpuMsBetween(start, snap);
+    return { ok: true, value: r.value, cpuMs, cpuMarks };
   }
 
   async close() {

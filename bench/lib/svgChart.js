@@ -1,9 +1,13 @@
 // latest.svg: left, real-time factor (render-thread CPU) against K, log–log, one line per engine and
 // setting at image order 0, with the 50 % load line (RTF 2); right, paths at real time as bars.
 
-const W = 980, H = 420;
-const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;');
-const COLOURS = ['#1f77b4', '#2ca02c', '#9467bd', '#8c564b', '#17becf', '#bcbd22', '#e377c2', '#7f7f7f', '#ff7f0e', '#d62728', '#000000', '#aec7e8'];
+// Our worklet encoder in solid lines, the GainNode encoder dashed, baselines dotted.
+import { esc, COLOURS } from './svgKit.js';
+import { encoderOf } from './sweep.js';
+
+const W = 1020, H = 460;
+/** @param {any} s a sweep setting */
+const dash = (s) => (s.engine !== 'ours' ? ' stroke-dasharray="2,2"' : encoderOf(s) === 'nodes' ? ' stroke-dasharray="6,3"' : '');
 
 /**
  * @param {{label:string, setting:any, points:any[]}[]} sweeps
@@ -14,7 +18,9 @@ export function chartSvg(sweeps, caps) {
   const pts = shown.flatMap((s) => s.points.filter((p) => p.rtfCpu > 0));
   const out = [`<svg xmlns="http://www.w3.org/2000/svg" width="${W}" height="${H}" font-family="sans-serif" font-size="11">`, `<rect width="${W}" height="${H}" fill="white"/>`];
   // Left panel.
-  const L = { x: 60, y: 30, w: 400, h: 330 };
+  const L = { x: 60, y: 30, w: 420, h: 390 };
+  // Legend bottom-left: lines start high at K = 1 and fall to the right.
+  const legendY = (i) => L.y + L.h - 8 - (shown.length - 1 - i) * 12;
   const ks = pts.map((p) => p.K), rs = pts.map((p) => p.rtfCpu);
   const kx = [Math.log10(Math.min(1, ...ks)), Math.log10(Math.max(2, ...ks))];
   const ry = [Math.floor(Math.log10(Math.min(1, ...rs))), Math.ceil(Math.log10(Math.max(10, ...rs)))];
@@ -31,19 +37,19 @@ export function chartSvg(sweeps, caps) {
   shown.forEach((s, i) => {
     const c = COLOURS[i % COLOURS.length];
     const line = s.points.filter((p) => p.rtfCpu > 0).map((p) => `${X(p.K).toFixed(1)},${Y(p.rtfCpu).toFixed(1)}`);
-    if (line.length) out.push(`<polyline points="${line.join(' ')}" fill="none" stroke="${c}" stroke-width="1.6"/>`);
-    out.push(`<rect x="${L.x + 6}" y="${L.y + 6 + i * 13}" width="10" height="3" fill="${c}"/><text x="${L.x + 20}" y="${L.y + 11 + i * 13}">${esc(s.label)}</text>`);
+    if (line.length) out.push(`<polyline points="${line.join(' ')}" fill="none" stroke="${c}" stroke-width="1.6"${dash(s.setting)}/>`);
+    out.push(`<line x1="${L.x + 6}" x2="${L.x + 18}" y1="${legendY(i) - 3}" y2="${legendY(i) - 3}" stroke="${c}" stroke-width="2"${dash(s.setting)}/><text x="${L.x + 22}" y="${legendY(i)}" font-size="10">${esc(s.label.replace(', image order 0', ''))}</text>`);
   });
   // Right panel.
   const bars = caps.filter((c) => c.setting.imageOrder === 0 && !c.setting.nfc && !c.setting.still && c.pathsAtRealTime != null);
-  const R = { x: 700, y: 30, w: 250, h: 360 };
+  const R = { x: 760, y: 30, w: 220, h: 400 };
   const max = Math.max(1, ...bars.map((b) => b.pathsAtRealTime));
   const bh = Math.min(24, (R.h - 10) / Math.max(1, bars.length));
-  out.push(`<text x="520" y="18" font-size="13">Paths at real time (50 % of one core), image order 0</text>`);
+  out.push(`<text x="${R.x - 250}" y="18" font-size="13">Paths at real time (50 % of one core), image order 0</text>`);
   bars.forEach((b, i) => {
     const y = R.y + i * bh;
     const w = (b.pathsAtRealTime / max) * R.w;
-    const c = b.setting.engine === 'ours' ? '#1f77b4' : '#ff7f0e';
+    const c = b.setting.engine !== 'ours' ? '#ff7f0e' : encoderOf(b.setting) === 'nodes' ? '#9ecae1' : '#1f77b4';
     out.push(`<text x="${R.x - 6}" y="${y + bh * 0.65}" text-anchor="end">${esc(b.label.replace(', image order 0', ''))}</text>`);
     out.push(`<rect x="${R.x}" y="${y + 2}" width="${w.toFixed(1)}" height="${(bh - 4).toFixed(1)}" fill="${c}"/><text x="${R.x + w + 4}" y="${y + bh * 0.65}">${b.pathsAtRealTime}</text>`);
   });

@@ -14,7 +14,12 @@ export const RATE = 48000;
  * @property {0|1|2} imageOrder          resonance: 0 (its room is its own)
  * @property {boolean} [nfc]
  * @property {boolean} [still]           listener standing still (no parameter ramps)
+ * @property {'worklet'|'nodes'} [encoder] ours: eq. (1) in one AudioWorklet or a GainNode per path
+ *                                         and channel (docs/engine.md); absent = the plan's default
  */
+
+/** @param {SweepSetting} s */
+export const encoderOf = (s) => (s.engine === 'ours' ? s.encoder ?? 'worklet' : null);
 
 /**
  * @param {SweepSetting} s
@@ -22,7 +27,8 @@ export const RATE = 48000;
 export function settingLabel(s) {
   if (s.engine === 'panner') return `PannerNode HRTF, image order ${s.imageOrder}`;
   if (s.engine === 'resonance') return `Resonance Audio order ${s.order} (room on)`;
-  return `ours ${s.type} N=${s.order}, image order ${s.imageOrder}${s.nfc ? ', NFC on all' : ''}${s.still ? ', standing still' : ''}`;
+  const enc = encoderOf(s) === 'nodes' ? 'GainNode encoder' : 'worklet';
+  return `ours ${s.type} N=${s.order}, image order ${s.imageOrder}, ${enc}${s.nfc ? ', NFC on all' : ''}${s.still ? ', standing still' : ''}`;
 }
 
 /**
@@ -41,10 +47,12 @@ export async function runSweep(session, s, ks, lim, ctx) {
   let stopped = '';
   for (const K of ks) {
     const paths = K * per;
-    const base = { engine: s.engine, type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: !!s.nfc, still: !!s.still, K, paths };
+    const encoder = encoderOf(s);
+    const base = { engine: s.engine, encoder, type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: !!s.nfc, still: !!s.still, K, paths };
     if (stopped) { points.push({ ...base, skipped: stopped }); continue; }
-    if (s.engine === 'ours' && paths * nodesPerPath(channels) > lim.maxNodes) {
-      stopped = `graph of ~${paths * nodesPerPath(channels)} nodes exceeds this mode's ${lim.maxNodes}-node cap`;
+    const nodes = paths * nodesPerPath(channels, encoder);
+    if (s.engine === 'ours' && nodes > lim.maxNodes) {
+      stopped = `graph of ~${nodes} nodes exceeds this mode's ${lim.maxNodes}-node cap`;
       points.push({ ...base, skipped: stopped });
       continue;
     }
@@ -53,12 +61,12 @@ export async function runSweep(session, s, ks, lim, ctx) {
       points.push({ ...base, skipped: stopped });
       continue;
     }
-    const predicted = last ? (last.us * paths) / last.paths : guessUsPerQuantum(s.engine, paths, channels);
+    const predicted = last ? (last.us * paths) / last.paths : guessUsPerQuantum(s.engine, paths, channels, encoder);
     const d = planDuration(predicted, RATE, lim);
     if ('skip' in d) { stopped = d.skip; points.push({ ...base, skipped: stopped }); continue; }
     const runs = [];
     for (let r = 0; r < lim.runs; r++) {
-      const spec = { type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: !!s.nfc, still: !!s.still, K, duration: d.duration, resonanceOrder: s.order, timeoutMs: 60_000 };
+      const spec = { type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: !!s.nfc, still: !!s.still, encoder: encoder ?? undefined, K, duration: d.duration, resonanceOrder: s.order, timeoutMs: 60_000 };
       const res = await session.call(s.engine, spec, 90_000);
       if (!res.ok) {
         ctx.errors.push(`${settingLabel(s)}, K=${K}: ${res.error}`);
@@ -67,9 +75,10 @@ export async function runSweep(session, s, ks, lim, ctx) {
       const v = res.value;
       if (!v.peakOk) ctx.errors.push(`${settingLabel(s)}, K=${K}: the output is silent or not finite`);
       if (v.countsMatch === false) ctx.errors.push(`${settingLabel(s)}, K=${K}: NODE COUNT MISMATCH between plan.counts and the built graph`);
+      if (encoder && v.encoder !== encoder) ctx.errors.push(`${settingLabel(s)}, K=${K}: asked for the ${encoder} encoder, the plan built ${v.encoder}`);
       const cpuMs = res.cpuMs;
       runs.push({
-        cpuMs, wallMs: v.wallMs, tickMs: v.tickMs, ticks: v.ticks, buildMs: v.buildMs, quanta: v.quanta, renderedSeconds: v.renderedSeconds,
+        cpuMs, wallMs: v.wallMs, tickMs: v.tickMs, syncMs: v.syncMs ?? 0, ticks: v.ticks, buildMs: v.buildMs, quanta: v.quanta, renderedSeconds: v.renderedSeconds,
         usPerQuantum: ((cpuMs ?? v.wallMs) * 1000) / v.quanta,
         wallUsPerQuantum: (v.wallMs * 1000) / v.quanta,
       });

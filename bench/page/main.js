@@ -7,6 +7,8 @@ import { sofaTimes, designTimes, resampleTime } from './setupTimes.js';
 import { startupTime } from './startup.js';
 import { builtCounts } from './pruning.js';
 import { decoderFor } from './decoders.js';
+import { encoderCheck } from './encoderCheck.js';
+import { runSilence } from './silenceCase.js';
 
 // run.js passes one value: an array is the argument list.
 /** @param {(...a:any[]) => Promise<any>} f */
@@ -19,7 +21,9 @@ const guarded = (f) => async (arg) => {
 };
 
 /** @type {any} */ (window).bench = {
-  ours: guarded(runOurs),
+  ours: guarded((spec) => runOurs(spec)),
+  encoderCheck: guarded(encoderCheck),
+  silence: guarded(runSilence),
   panner: guarded(runPanner),
   resonance: guarded(runResonance),
   sofa: guarded(sofaTimes),
