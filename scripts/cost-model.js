@@ -1,6 +1,7 @@
 // Turns the benchmark's per-path costs into a small model the page uses to estimate its render
 // load where the browser reports none: µs per path per 128-frame quantum ≈ a + b·C, with C the
-// Ambisonics channel count, fitted per encoder on the image-order-0 rows (least disturbed).
+// Ambisonics channel count, fitted per encoder on the image-order-0 rows (least disturbed), plus
+// the extra cost of a path with NFC.
 //   node scripts/cost-model.js [bench/results/latest.json] > src/ui/costModel.json
 import { readFileSync } from 'node:fs';
 
@@ -12,7 +13,7 @@ const bench = JSON.parse(readFileSync(file, 'utf8'));
 const points = {};
 for (const c of bench.capacity || []) {
   const s = c.setting || {};
-  if (s.engine !== 'ours' || s.imageOrder !== 0 || !(c.usPerPathQuantum > 0) || !CHANNELS[s.type]) continue;
+  if (s.engine !== 'ours' || s.imageOrder !== 0 || s.nfc || !(c.usPerPathQuantum > 0) || !CHANNELS[s.type]) continue;
   (points[s.encoder || 'nodes'] ??= []).push([CHANNELS[s.type](s.order), c.usPerPathQuantum]);
 }
 /** @type {Record<string, {a:number, b:number, points:number}>} */
@@ -25,5 +26,12 @@ for (const [encoder, pts] of Object.entries(points)) {
   const b = sxx > 0 ? Math.max(0, pts.reduce((s, p) => s + (p[0] - mx) * (p[1] - my), 0) / sxx) : 0;
   const a = Math.max(0, my - b * mx);
   model[encoder] = { a: Math.round(a * 100) / 100, b: Math.round(b * 1000) / 1000, points: n };
+}
+// An NFC path adds its AudioWorklet: the extra cost over the model, from the "NFC on all" rows.
+for (const c of bench.capacity || []) {
+  const s = c.setting || {};
+  const m = model[s.encoder || 'nodes'];
+  if (s.engine !== 'ours' || !s.nfc || !m || !(c.usPerPathQuantum > 0) || !CHANNELS[s.type]) continue;
+  m.nfc = Math.round(Math.max(0, c.usPerPathQuantum - (m.a + m.b * CHANNELS[s.type](s.order))) * 100) / 100;
 }
 process.stdout.write(`${JSON.stringify({ source: file, date: bench.date, model }, null, 2)}\n`);

@@ -4,14 +4,14 @@
 import costModel from './costModel.json';
 
 /**
- * @param {{paths:number, channels:number, encoder?:string}} graph
+ * @param {{paths:number, channels:number, encoder?:string, nfcPaths?:number}} graph
  * @param {number} sampleRate Hz
- * @param {{model: Record<string, {a:number, b:number}>}} [cost]
+ * @param {{model: Record<string, {a:number, b:number, nfc?:number}>}} [cost]
  * @returns {number|null} fraction of one core, or null when the model has no row for the encoder
  */
 export function estimateLoad(graph, sampleRate, cost = costModel) {
   const m = cost.model[graph.encoder || 'nodes'] || cost.model.nodes;
   if (!m || !(sampleRate > 0)) return null;
   const quantumUs = (128 / sampleRate) * 1e6;
-  return (graph.paths * (m.a + m.b * graph.channels)) / quantumUs;
+  return (graph.paths * (m.a + m.b * graph.channels) + (graph.nfcPaths || 0) * (m.nfc || 0)) / quantumUs;
 }

@@ -8,6 +8,12 @@ describe('render load estimate', () => {
     expect(estimateLoad({ paths: 10, channels: 16, encoder: 'nodes' }, 48000, cost)).toBeCloseTo(180 / (128e6 / 48000), 12);
     expect(estimateLoad({ paths: 10, channels: 16, encoder: 'worklet' }, 48000, cost)).toBeCloseTo(50 / (128e6 / 48000), 12);
   });
+  it('adds the NFC cost per NFC path', () => {
+    const c = { model: { nodes: { a: 2, b: 1, nfc: 40 } } };
+    const q = 128e6 / 48000;
+    expect(estimateLoad({ paths: 10, channels: 4, nfcPaths: 3 }, 48000, c)).toBeCloseTo((10 * 6 + 3 * 40) / q, 12);
+  });
+
   it('doubles with the paths and falls back to the GainNode model for an unknown encoder', () => {
     const one = estimateLoad({ paths: 5, channels: 9 }, 44100, cost);
     expect(estimateLoad({ paths: 10, channels: 9, encoder: 'other' }, 44100, cost)).toBeCloseTo(2 * one, 12);
