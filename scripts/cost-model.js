@@ -16,7 +16,7 @@ for (const c of bench.capacity || []) {
   if (s.engine !== 'ours' || s.imageOrder !== 0 || s.nfc || !(c.usPerPathQuantum > 0) || !CHANNELS[s.type]) continue;
   (points[s.encoder || 'nodes'] ??= []).push([CHANNELS[s.type](s.order), c.usPerPathQuantum]);
 }
-/** @type {Record<string, {a:number, b:number, points:number}>} */
+/** @type {Record<string, {a:number, b:number, points:number, nfc?:number}>} */
 const model = {};
 for (const [encoder, pts] of Object.entries(points)) {
   const n = pts.length;
