@@ -38,6 +38,8 @@ export function bindHeadTracker(app) {
     if (select.value === 'midi') fillInputs();
   });
   inputSel.addEventListener('change', () => source.midi.select(inputSel.value));
+  // Auto-detection needs CC 19/51; a quaternion tracker joined mid-stream may only send w, x, y.
+  $('midi-scheme').addEventListener('change', (e) => source.midi.setScheme(e.target.value));
   $('recentre-button').addEventListener('click', () => source.recentre('yaw'));
   const correction = () => Object.fromEntries(Object.entries(flags).map(([k, el]) => [k, el.checked]));
   for (const el of Object.values(flags)) el.addEventListener('change', () => source.setCorrection(correction()));

@@ -49,6 +49,11 @@ describe('without Web MIDI', () => {
     await page.selectOption('#tracker-select', 'midi');
     await expect.poll(() => page.textContent('#tracker-info'), { timeout: 5000 }).toMatch(/Web MIDI is not available/);
     expect(await page.inputValue('#tracker-select')).toBe('none');
+    // The data format can still be forced by hand (auto-detection needs CC 19/51 to arrive).
+    const scheme = () => page.evaluate(() => /** @type {any} */ (window).__walkthrough.app.headSource.midi.scheme);
+    expect(await scheme()).toBe('ypr');
+    await page.selectOption('#midi-scheme', 'quaternion');
+    expect(await scheme()).toBe('quaternion');
     await page.close();
   });
 });
