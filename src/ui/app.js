@@ -14,8 +14,11 @@ import { StatusLine } from './statusLine.js';
 import { bindHeadTracker } from './trackerControls.js';
 import { bindRenderControls } from './renderControls.js';
 import { composeWithUi } from '../headtracker/orientation.js';
+import { estimateLoad } from './loadEstimate.js';
 
 const DEG = Math.PI / 180;
+/** Refuse graphs estimated above this many CPU cores: they cannot play and take seconds to build. */
+const MAX_LOAD = 3;
 
 /** @typedef {import('../acoustics/types.js').Pose} Pose */
 /** @typedef {import('./settingsForm.js').UiSettings} UiSettings */
@@ -112,19 +115,36 @@ export class App {
       }
     }
     let plan;
+    let settings = this.settings;
     try {
-      plan = makeRenderPlan(scene, this.planSettings());
+      plan = makeRenderPlan(scene, this.planSettings(settings));
+      // A scene too big for the current image order gets fewer reflections rather than a frozen page.
+      while (this.overload(plan) && settings.imageOrder > 0) {
+        settings = { ...settings, imageOrder: /** @type {0|1|2} */ (settings.imageOrder - 1) };
+        plan = makeRenderPlan(scene, this.planSettings(settings));
+      }
     } catch (e) {
       this.problems.show(`${label} could not be rendered${keep}`, [{ path: '', message: e.message, severity: 'error' }]);
       return false;
     }
+    const heavy = this.overload(plan);
+    if (heavy) {
+      this.problems.show(`${label} was not loaded${keep}`, [{ path: '', message: heavy, severity: 'error' }]);
+      return false;
+    }
+    const lowered = settings !== this.settings;
     try {
-      await this.session.setScene(scene, this.settings);
+      await this.session.setScene(scene, settings);
     } catch (e) {
       this.problems.show(`${label}: its audio could not be loaded${keep}`, [{ path: '', message: e.message, severity: 'error' }]);
       return false;
     }
     const warnings = result.problems.filter((p) => p.severity === 'warning');
+    if (lowered) {
+      warnings.unshift({ path: '', severity: 'warning', message: `image-source order lowered to ${settings.imageOrder}: at order ${this.settings.imageOrder} this scene would need more than ${Math.round(100 * MAX_LOAD)} % of one CPU core` });
+      this.settings = settings;
+      this.settingsForm.write(settings);
+    }
     if (warnings.length) this.problems.show(`${label} loaded with warnings`, warnings); else this.problems.hide();
     this.scene = scene;
     this.sceneLabel = label;
@@ -213,23 +233,46 @@ export class App {
 
   // ---- settings ----------------------------------------------------------------------------
 
-  planSettings() {
-    const s = this.settings;
+  /** @param {UiSettings} [s] */
+  planSettings(s = this.settings) {
     return { type: s.type, order: s.order, imageOrder: s.imageOrder, nfc: s.nfc };
+  }
+
+  /**
+   * Why a plan is too heavy to build (empty when it is not): a graph that needs several cores
+   * would only stutter, and building tens of thousands of nodes would freeze the page.
+   * @param {import('../acoustics/types.js').RenderPlan} plan
+   */
+  overload(plan) {
+    const rate = this.session.ctx?.sampleRate || 48000;
+    const est = estimateLoad({ paths: plan.paths.length, channels: plan.channels, encoder: plan.settings.encoder, nfcPaths: plan.counts.nfc || 0 }, rate);
+    if (est == null || est <= MAX_LOAD) return '';
+    const s = plan.settings;
+    return `${plan.paths.length} paths at ${s.type} order ${s.order} with image order ${s.imageOrder} would need about `
+      + `${Math.round(100 * est)} % of one CPU core (benchmark estimate); real time needs well under 100 %. `
+      + 'Lower the image-source order or the Ambisonics order, or turn NFC off.';
   }
 
   /** @param {UiSettings} s */
   async applySettings(s) {
-    this.settings = s;
     if (this.scene) {
+      const refuse = (message) => {
+        this.problems.show('These settings were not applied — the previous ones keep playing', [{ path: '', message, severity: 'error' }]);
+        this.settingsForm.write(this.settings);
+      };
+      let plan;
       try {
-        this.plan = makeRenderPlan(this.scene, this.planSettings());
-        this.frame = undefined;
+        plan = makeRenderPlan(this.scene, this.planSettings(s));
       } catch (e) {
-        this.problems.show('These settings cannot be rendered', [{ path: '', message: e.message, severity: 'error' }]);
+        refuse(e.message);
         return;
       }
+      const heavy = this.overload(plan);
+      if (heavy) { refuse(heavy); return; }
+      this.plan = plan;
+      this.frame = undefined;
     }
+    this.settings = s;
     await this.session.setSettings(s);
     this.dirty = true;
   }
