@@ -92,7 +92,7 @@ async function main() {
           ];
           for (let k = 0; k < 3; k++) { acc.sphere[k] += wS * e[k]; acc.horizontal[k] += wH * e[k]; }
         }
-        rows.push({ type, order, channels: dec.channels, method, maxRE, ...acc });
+        rows.push({ type, order, channels: dec.channels, taps: dec.length, rate: dec.sampleRate, method, maxRE, ...acc });
         process.stdout.write(`${type} N=${order} ${method}${maxRE ? ' maxRE' : ''}: sphere ILD ${acc.sphere[0].toFixed(2)} dB, ITD ${acc.sphere[1].toFixed(0)} us, LSD ${acc.sphere[2].toFixed(2)} dB\n`);
       }
     }
@@ -109,7 +109,7 @@ function jsonRows(rows, set) {
   const named = (a) => ({ ildDb: a[0], itdUs: a[1], lsdDb: a[2] });
   return {
     hrtf: HRTF, directions: set.count, taps: set.length, sampleRate: set.sampleRate,
-    rows: rows.map((r) => ({ type: r.type, order: r.order, channels: r.channels, method: r.method, maxRE: r.maxRE, sphere: named(r.sphere), horizontal: named(r.horizontal) })),
+    rows: rows.map((r) => ({ type: r.type, order: r.order, channels: r.channels, taps: r.taps, convolutionMacsPerSecond: convMacs(r), method: r.method, maxRE: r.maxRE, sphere: named(r.sphere), horizontal: named(r.horizontal) })),
   };
 }
 
@@ -133,14 +133,23 @@ function markdown(rows, set, nH) {
     'max-rE above); mixed = the 2D decoder of order N on the horizon plus a fitted first-order height',
     'channel.',
     '',
-    '| type | N | channels | method | maxRE | ILD sphere | ITD sphere | LSD sphere | ILD horiz. | ITD horiz. | LSD horiz. |',
-    '|---|---:|---:|---|---|---:|---:|---:|---:|---:|---:|',
+    '*Cost*: the decoder runs one stereo ConvolverNode per channel; **MMAC/s** is the work of those',
+    'convolutions per second of audio written as direct-form multiply-adds (2 ears × channels × taps ×',
+    'sample rate; the browser convolves by FFT, which is cheaper, but in the same proportion).',
+    '',
+    '| type | N | channels | MMAC/s | method | maxRE | ILD sphere | ITD sphere | LSD sphere | ILD horiz. | ITD horiz. | LSD horiz. |',
+    '|---|---:|---:|---:|---|---|---:|---:|---:|---:|---:|---:|',
   ];
   for (const r of rows) {
-    lines.push(`| ${r.type} | ${r.order} | ${r.channels} | ${r.method} | ${r.maxRE ? 'on' : 'off'} | ${f(r.sphere[0], 2)} | ${f(r.sphere[1], 0)} | ${f(r.sphere[2], 2)} | ${f(r.horizontal[0], 2)} | ${f(r.horizontal[1], 0)} | ${f(r.horizontal[2], 2)} |`);
+    lines.push(`| ${r.type} | ${r.order} | ${r.channels} | ${f(convMacs(r) / 1e6, 0)} | ${r.method} | ${r.maxRE ? 'on' : 'off'} | ${f(r.sphere[0], 2)} | ${f(r.sphere[1], 0)} | ${f(r.sphere[2], 2)} | ${f(r.horizontal[0], 2)} | ${f(r.horizontal[1], 0)} | ${f(r.horizontal[2], 2)} |`);
   }
   lines.push('', 'Plot: `reports/accuracy.svg` (error against channel count = convolutions per ear).', '');
   return lines.join('\n');
+}
+
+/** Direct-form multiply-adds per second of audio of a decoder's convolutions (both ears). */
+function convMacs(r) {
+  return 2 * r.channels * r.taps * r.rate;
 }
 
 // --- a small SVG line-chart writer: 2 rows (sphere, horizontal) x 3 metrics ---------------------
