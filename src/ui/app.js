@@ -81,6 +81,8 @@ export class App {
     try {
       const res = await fetch(abs);
       if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      // Single-page servers answer unknown paths with their index page, status 200.
+      if (/text\/html/i.test(res.headers.get('content-type') || '')) throw new Error('the server sent a web page, not a scene file: is the address right?');
       text = await res.text();
     } catch (e) {
       this.problems.show(`Could not load ${label}`, [{ path: '', message: `${abs}: ${e.message}`, severity: 'error' }]);
@@ -316,6 +318,15 @@ export class App {
       if (which && !(await this.loadHrtf(which)) && this.hrtfChoice) this.showHrtfChoice(this.hrtfChoice);
     });
     $('hrtf-file').addEventListener('change', (e) => { const f = e.target.files[0]; if (f) this.loadHrtf({ label: f.name, file: f }); e.target.value = ''; });
+
+    // One URL field for both: a SOFA file by its extension, anything else as a scene.
+    $('url-form').addEventListener('submit', (e) => {
+      e.preventDefault();
+      const url = $('url-input').value.trim();
+      if (!url) return;
+      if (/\.sofa(\?|#|$)/i.test(url)) this.loadHrtf({ label: url.split('/').pop() || url, url });
+      else this.loadSceneUrl(url, url.split('/').pop() || url);
+    });
 
     const play = $('play-button');
     play.addEventListener('click', async () => {
