@@ -8,8 +8,10 @@
 // in device coordinates (its columns), R_head = R_device·M. Upright facing north (alpha 0,
 // beta 90°, gamma 0) this is Rz(90°): our world azimuth of north in an east-north-up frame. The
 // compass heading means nothing in the virtual room, so the source recentres yaw on its first
-// sample (pipeline autoRecentre). Landscape is not handled: the axes would need
-// screen.orientation.angle.
+// sample (pipeline autoRecentre). In landscape the browser turns the screen's axes by
+// screen.orientation.angle θ about z (the device turned counter-clockwise by θ as seen by the user):
+// the head axes are taken in the screen's frame, R_head = R_device·Rz(−θ)·M, so turning the
+// phone in the hands does not turn the head.
 
 import { createEmitter } from './emitter.js';
 import { multiply, rotX, rotY, rotZ } from './rotation.js';
@@ -32,14 +34,31 @@ const HEAD_IN_DEVICE = new Float64Array([
  * @param {number} alpha degrees, rotation about the earth's z
  * @param {number} beta degrees, about the device's x
  * @param {number} gamma degrees, about the device's y
+ * @param {number} [screenAngle] degrees, screen.orientation.angle (0 portrait, 90/270 landscape)
  * @returns {Float64Array}
  */
-export function phoneOrientationToMatrix(alpha, beta, gamma) {
-  for (const [n, v] of /** @type {[string, number][]} */ ([['alpha', alpha], ['beta', beta], ['gamma', gamma]])) {
+export function phoneOrientationToMatrix(alpha, beta, gamma, screenAngle = 0) {
+  for (const [n, v] of /** @type {[string, number][]} */ ([['alpha', alpha], ['beta', beta], ['gamma', gamma], ['screen angle', screenAngle]])) {
     if (typeof v !== 'number' || !Number.isFinite(v)) throw new RangeError(`device orientation ${n} must be a finite number of degrees, got ${v}`);
   }
   const device = multiply(multiply(rotZ(alpha * DEG), rotX(beta * DEG)), rotY(gamma * DEG));
-  return multiply(device, HEAD_IN_DEVICE);
+  return headFromDevice(device, screenAngle);
+}
+
+/**
+ * @param {ArrayLike<number>} device R_device (device → earth), row-major
+ * @param {number} screenAngle degrees
+ * @returns {Float64Array}
+ */
+export function headFromDevice(device, screenAngle) {
+  return multiply(multiply(device, rotZ(-screenAngle * DEG)), HEAD_IN_DEVICE);
+}
+
+/** The screen's rotation against the device's natural orientation, degrees (0 if unknown). */
+function currentScreenAngle() {
+  const g = /** @type {any} */ (globalThis);
+  const a = g.screen?.orientation?.angle ?? g.orientation; // window.orientation: older iOS Safari
+  return typeof a === 'number' && Number.isFinite(a) ? a : 0;
 }
 
 /**
@@ -71,7 +90,7 @@ export function createPhoneHeadTracker(options = {}) {
     }
     let R;
     try {
-      R = phoneOrientationToMatrix(alpha, beta, gamma);
+      R = phoneOrientationToMatrix(alpha, beta, gamma, currentScreenAngle());
     } catch (err) {
       events.emit('error', { code: 'failed', message: `Ignored a malformed orientation reading: ${err.message}`, cause: err });
       return;

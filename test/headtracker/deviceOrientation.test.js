@@ -1,6 +1,6 @@
 import { describe, it, expect } from 'vitest';
 import {
-  PHONE_DENIED, PHONE_NO_SENSOR, PHONE_UNSUPPORTED, createPhoneHeadTracker, phoneOrientationToMatrix,
+  PHONE_DENIED, PHONE_NO_SENSOR, PHONE_UNSUPPORTED, createPhoneHeadTracker, phoneOrientationToMatrix, headFromDevice,
 } from '../../src/headtracker/deviceOrientation.js';
 import { yawPitchRoll } from '../../src/headtracker/orientation.js';
 import { DEG, mv, rodrigues, seeded } from './reference.js';
@@ -137,5 +137,29 @@ describe('phone head tracker', () => {
     expect(log.orientation).toHaveLength(0);
     expect(log.error).toHaveLength(1);
     expect(log.error[0].message).toBe(PHONE_NO_SENSOR);
+  });
+});
+
+describe('phone in landscape', () => {
+  // Turning the phone in the hands by θ about the axis through the screen (towards the user)
+  // while the screen follows (screen.orientation.angle = θ) must not turn the head.
+  const rz = (deg) => { const a = (deg * Math.PI) / 180; return [Math.cos(a), -Math.sin(a), 0, Math.sin(a), Math.cos(a), 0, 0, 0, 1]; };
+  const mul = (a, b) => Array.from({ length: 9 }, (_, k) => {
+    const i = Math.floor(k / 3), j = k % 3;
+    return a[i * 3] * b[j] + a[i * 3 + 1] * b[3 + j] + a[i * 3 + 2] * b[6 + j];
+  });
+  it('R_head is unchanged when the device turns by the screen angle', () => {
+    for (const [a, b, g] of [[0, 90, 0], [37, 80, -12], [200, 60, 25]]) {
+      const portrait = phoneOrientationToMatrix(a, b, g, 0);
+      const d = (x) => (x * Math.PI) / 180;
+      // R_device = Rz(alpha)·Rx(beta)·Ry(gamma), written out here independently.
+      const rx = (t) => [1, 0, 0, 0, Math.cos(t), -Math.sin(t), 0, Math.sin(t), Math.cos(t)];
+      const ry = (t) => [Math.cos(t), 0, Math.sin(t), 0, 1, 0, -Math.sin(t), 0, Math.cos(t)];
+      const device = mul(mul(rz(a), rx(d(b))), ry(d(g)));
+      for (const theta of [90, 180, 270, -90]) {
+        const turned = headFromDevice(mul(device, rz(theta)), theta);
+        for (let k = 0; k < 9; k++) expect(turned[k]).toBeCloseTo(portrait[k], 10);
+      }
+    }
   });
 });
