@@ -15,6 +15,7 @@ import { bindHeadTracker } from './trackerControls.js';
 import { bindRenderControls } from './renderControls.js';
 import { composeWithUi } from '../headtracker/orientation.js';
 import { estimateLoad } from './loadEstimate.js';
+import { bindCanvasInput, bindWalkKeys } from './walkInput.js';
 
 const DEG = Math.PI / 180;
 /** Refuse graphs estimated above this many CPU cores: they cannot play and take seconds to build. */
@@ -60,8 +61,8 @@ export class App {
 
   async start() {
     this.bindControls();
-    this.bindCanvas();
-    this.bindKeyboard();
+    bindCanvasInput(this);
+    bindWalkKeys(this);
     bindHeadTracker(this);
     bindRenderControls(this);
     const params = new URLSearchParams(this.doc.defaultView?.location.search || '');
@@ -355,57 +356,6 @@ export class App {
       if (sofa) this.loadHrtf({ label: sofa.name, file: sofa });
       else if (files.length) this.loadSceneFiles(files);
     });
-  }
-
-  bindCanvas() {
-    const el = this.canvas.canvas;
-    let dragging = false;
-    const local = (e) => { const r = el.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top]; };
-    el.addEventListener('pointerdown', (e) => {
-      const [px, py] = local(e);
-      if (!this.scene) return;
-      // A press on the head grabs it; a press elsewhere moves the listener there (touch friendly).
-      dragging = true;
-      el.setPointerCapture(e.pointerId);
-      if (!this.canvas.isOnListener(this.pose, px, py)) {
-        const [x, y] = this.canvas.toRoom(px, py);
-        this.movePose({ x, y });
-      }
-    });
-    el.addEventListener('pointermove', (e) => {
-      const [px, py] = local(e);
-      if (dragging) {
-        const [x, y] = this.canvas.toRoom(px, py);
-        this.movePose({ x, y });
-      } else if (this.plan) {
-        const h = this.canvas.speakerAt(this.canvasModel(), px, py);
-        if (h !== this.hover) { this.hover = h; this.dirty = true; }
-      }
-    });
-    const end = () => { dragging = false; };
-    el.addEventListener('pointerup', end);
-    el.addEventListener('pointercancel', end);
-    el.addEventListener('pointerleave', () => { if (this.hover !== -1) { this.hover = -1; this.dirty = true; } });
-    new ResizeObserver(() => { this.canvas.resize(); this.dirty = true; }).observe(el);
-  }
-
-  bindKeyboard() {
-    const map = { ArrowUp: ['forward', 1], ArrowDown: ['forward', -1], ArrowLeft: ['turn', 1], ArrowRight: ['turn', -1] };
-    const held = new Set();
-    const update = () => {
-      this.keys.forward = (held.has('ArrowUp') ? 1 : 0) - (held.has('ArrowDown') ? 1 : 0);
-      this.keys.turn = (held.has('ArrowLeft') ? 1 : 0) - (held.has('ArrowRight') ? 1 : 0);
-    };
-    const target = this.doc.defaultView;
-    target.addEventListener('keydown', (e) => {
-      const tag = /** @type {HTMLElement} */ (e.target).tagName;
-      if (!map[e.key] || tag === 'INPUT' || tag === 'SELECT' || tag === 'TEXTAREA') return;
-      e.preventDefault();
-      held.add(e.key);
-      update();
-    });
-    target.addEventListener('keyup', (e) => { if (held.delete(e.key)) update(); });
-    target.addEventListener('blur', () => { held.clear(); update(); });
   }
 
   // ---- frame loop --------------------------------------------------------------------------
