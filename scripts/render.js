@@ -26,7 +26,7 @@ const USAGE = `usage: npm run render -- --scene FILE (--path PATH.json | --at X,
   --type 3D|2D|mixed Ambisonics type (default 3D)     --order N        (default 3)
   --images 0|1|2     image-source order (default 1)   --nfc on|off     (default on)
   --hrtf FILE        SOFA or packed .hrir (default public/hrtf/FHK_HRIR_L2354.hrir)
-  --decoder vls|magls  binaural decoder design (default magls)  --no-maxre  plain weights
+  --decoder vls|magls  binaural decoder design (default magls)  --maxre  max-rE weights above the cut-on (default off, as in the page)
   --rate HZ          output sample rate (default 48000)
   --volume V         linear master gain (default 1)
   --format pcm16|pcm24|float32  (default pcm24)
@@ -49,7 +49,8 @@ function parseArgs(argv) {
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     if (a === '-h' || a === '--help') { args.help = true; continue; }
-    if (a === '--no-maxre') { args.noMaxre = true; continue; }
+    if (a === '--maxre') { args.maxre = true; continue; }
+    if (a === '--no-maxre') { args.maxre = false; continue; }
     const m = /^--([a-z]+)(?:=(.*))?$/.exec(a);
     if (!m || !valued.has(m[1])) throw new UsageError(`unknown argument ${a}`);
     const value = m[2] ?? argv[++i];
@@ -133,7 +134,7 @@ async function run(args) {
   const hrtfPath = typeof args.hrtf === 'string' ? resolve(args.hrtf) : DEFAULT_HRTF;
   const loaded = await loadHrtfFromBytes(new Uint8Array(readOrFail(hrtfPath, 'HRTF file')), hrtfPath);
   if ('error' in loaded) throw new Error(loaded.error.message);
-  const decoder = designDecoder(loaded.hrirSet, { type, order, method, maxRE: !args.noMaxre });
+  const decoder = designDecoder(loaded.hrirSet, { type, order, method, maxRE: Boolean(args.maxre) });
 
   const needsNfc = plan.paths.some((p) => p.nfc);
   if (needsNfc) {
