@@ -15,7 +15,10 @@ import { readNumber, readObject, readString, readSwitch, warnUnknownFields } fro
  * @returns {string|undefined}
  */
 export function readName(report, obj, path, where) {
-  return readString(report, obj, 'name', path, { fallback: `${where.type} ${where.index}` });
+  const fallback = `${where.type} ${where.index}`;
+  const name = readString(report, obj, 'name', path, { fallback });
+  // A blank name would leave the object unnamed on the canvas and in messages.
+  return typeof name === 'string' && name.trim() === '' ? fallback : name;
 }
 
 /**

@@ -163,6 +163,8 @@ describe('object fields', () => {
     expectError((s) => { s[1].name = 3; }, '[1].name', 'expected a string, got 3');
     const r = check((s) => { delete s[1].name; delete s[2].name; });
     expect(r.scene.objects.map((o) => o.name)).toEqual(['mono 1', 'fourChannelArray 2']);
+    const blank = check((s) => { s[1].name = ''; s[2].name = '   '; });
+    expect(blank.scene.objects.map((o) => o.name)).toEqual(['mono 1', 'fourChannelArray 2']);
   });
   it('ids are obj<index in the file>, counting skipped objects', () => {
     const r = check((s) => { s.splice(1, 0, { type: 'speaker' }); });
