@@ -1,14 +1,12 @@
 // Broken scenes and SOFA files are reported where the user looks, and never replace what plays.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import h5wasm from 'h5wasm/node';
-import { launchChromium, openWalkthrough, waitForSound } from './browser.js';
+import { useWalkthrough, expectFlowing, repoPath, fixturePath } from './support.js';
 
-const repo = (p) => fileURLToPath(new URL(`../../${p}`, import.meta.url));
-const brokenScene = repo('test/fixtures/scenes/paper-fig2-as-printed.json');
-const kemarSofa = repo('hrtf/MIT_KEMAR_normal_pinna.sofa');
-const corruptSofa = repo('test/hrtf/fixtures/corrupt/fail-issue-163.sofa');
+const brokenScene = repoPath('test/fixtures/scenes/paper-fig2-as-printed.json');
+const kemarSofa = repoPath('hrtf/MIT_KEMAR_normal_pinna.sofa');
+const corruptSofa = repoPath('test/hrtf/fixtures/corrupt/fail-issue-163.sofa');
 
 /**
  * Where the figure as printed breaks, found by a scan written for this test: the second `"center"`
@@ -46,28 +44,7 @@ async function sofaAttributes(path) {
   }
 }
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-  await page.click('#play-button');
-  await waitForSound(page, 1e-3, 5000);
-});
-afterAll(async () => { await browser?.close(); });
-
-/** Sound flows now: both ears above the floor, and the analyser window keeps changing. */
-async function expectFlowing() {
-  const a = await waitForSound(page, 1e-3, 3000);
-  await page.waitForTimeout(120);
-  const b = await waitForSound(page, 1e-3, 3000);
-  expect(b).not.toEqual(a);
-}
+const { page, errors } = useWalkthrough({ play: true });
 
 describe('the paper figure as printed (not valid JSON)', () => {
   const spots = brokenSpots(readFileSync(brokenScene, 'utf8'));
@@ -93,7 +70,7 @@ describe('the paper figure as printed (not valid JSON)', () => {
 
   it('lets the sound play on', async () => {
     expect(await page.evaluate(() => /** @type {any} */ (window).__walkthrough.status().state)).toBe('running');
-    await expectFlowing();
+    await expectFlowing(page);
   });
 
   it('closes the panel with Dismiss', async () => {
@@ -104,7 +81,7 @@ describe('the paper figure as printed (not valid JSON)', () => {
 
 describe('a scene chosen without its audio file', () => {
   it('names the missing file and keeps the previous scene', async () => {
-    const json = fileURLToPath(new URL('fixtures/left-noise.json', import.meta.url));
+    const json = fixturePath('left-noise.json');
     const wanted = JSON.parse(readFileSync(json, 'utf8'))[1].file;
     await page.evaluate(() => { const w = /** @type {any} */ (window); w.__sceneBefore = w.__walkthrough.app.scene; });
     await page.setInputFiles('#scene-file', json);
@@ -113,7 +90,7 @@ describe('a scene chosen without its audio file', () => {
     expect(text).toContain('left-noise.json was not loaded');
     expect(text).toContain(`[1].file: "${wanted}" was not among the files you chose`);
     expect(await page.evaluate(() => { const w = /** @type {any} */ (window); return w.__walkthrough.app.scene === w.__sceneBefore; })).toBe(true);
-    await expectFlowing();
+    await expectFlowing(page);
     await page.click('#problems button');
   });
 });
@@ -130,7 +107,7 @@ describe('SOFA files chosen by the user', () => {
     expect(info).toContain(a.license);
     expect(await page.isHidden('#problems')).toBe(true);
     expect(await page.evaluate(() => /** @type {any} */ (window).__walkthrough.app.session.hrtfMeta.source)).toBe('MIT_KEMAR_normal_pinna.sofa');
-    await expectFlowing();
+    await expectFlowing(page);
   });
 
   it('reports a corrupt SOFA file and keeps the KEMAR set', async () => {
@@ -145,19 +122,19 @@ describe('SOFA files chosen by the user', () => {
     expect(text).toMatch(/truncated/);
     expect(await page.textContent('#hrtf-info')).toContain(name);
     expect(await page.evaluate(() => { const w = /** @type {any} */ (window); return w.__walkthrough.app.session.hrirSet === w.__setBefore; })).toBe(true);
-    await expectFlowing();
+    await expectFlowing(page);
   });
 
   it('reports a file that is not HDF5 at all', async () => {
     await page.click('#problems button');
-    const wav = readFileSync(fileURLToPath(new URL('fixtures/noise-mono.wav', import.meta.url)));
+    const wav = readFileSync(fixturePath('noise-mono.wav'));
     await page.setInputFiles('#hrtf-file', { name: 'noise.sofa', mimeType: 'application/octet-stream', buffer: wav });
     await page.waitForSelector('#problems:not([hidden])', { timeout: 30_000 });
     const text = await page.textContent('#problems');
     expect(text).toContain('noise.sofa was not loaded');
     expect(text).not.toMatch(/undefined|NaN|\[object/);
     expect(await page.evaluate(() => /** @type {any} */ (window).__walkthrough.app.session.hrtfMeta.source)).toBe('MIT_KEMAR_normal_pinna.sofa');
-    await expectFlowing();
+    await expectFlowing(page);
   });
 
   it('raised no page errors on the way', () => {

@@ -1,12 +1,10 @@
 // A scene chosen with the file picker (JSON plus its audio) plays, and a source on the left is
 // louder on the left ear — until the head turns round, when it is louder on the right.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { launchChromium, openWalkthrough, waitForSound, averageLevels } from './browser.js';
+import { describe, it, expect } from 'vitest';
+import { averageLevels } from './browser.js';
+import { useWalkthrough, startSound, fixturePath as fixture, readJson } from './support.js';
 
-const fixture = (name) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
-const scene = JSON.parse(readFileSync(fixture('left-noise.json'), 'utf8'));
+const scene = readJson(fixture('left-noise.json'));
 const room = scene[0];
 const source = scene[1];
 
@@ -14,18 +12,7 @@ const source = scene[1];
 // image and the first-order wall reflections blur that, but a clear difference must remain: 6 dB.
 const CLEAR = 2;
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-});
-afterAll(async () => { await browser?.close(); });
+const { page, errors } = useWalkthrough();
 
 describe('the fixture itself', () => {
   it('puts the source 2 m to the left of a listener facing +y', () => {
@@ -50,8 +37,7 @@ describe('a scene loaded through the file picker', () => {
   });
 
   it('is louder on the left ear with the source on the left', async () => {
-    await page.click('#play-button');
-    await waitForSound(page, 1e-3, 5000);
+    await startSound(page);
     await page.waitForTimeout(300); // past the fade-in
     const l = await averageLevels(page);
     expect(l.left / l.right).toBeGreaterThan(CLEAR);

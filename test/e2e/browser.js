@@ -19,13 +19,15 @@ export function launchChromium() {
  * errors are collected (the favicon is the browser's business, not the page's).
  * @param {import('playwright-core').Browser} browser
  * @param {string} baseUrl
- * @param {{viewport?: {width:number, height:number}, query?: string, hasTouch?: boolean}} [options]
+ * @param {{viewport?: {width:number, height:number}, query?: string, hasTouch?: boolean,
+ *   init?: [(arg: any) => void, any], errors?: string[]}} [options] init: a script and its argument
+ *   run in the page before its own scripts; errors: the list to collect into (a new one by default)
  * @returns {Promise<{page: import('playwright-core').Page, errors: string[]}>}
  */
-export async function openWalkthrough(browser, baseUrl, { viewport = { width: 1280, height: 720 }, query = '', hasTouch = false } = {}) {
+export async function openWalkthrough(browser, baseUrl, { viewport = { width: 1280, height: 720 }, query = '', hasTouch = false, init, errors = [] } = {}) {
   const page = await browser.newPage({ viewport, hasTouch });
-  /** @type {string[]} */
-  const errors = [];
+  // Before the first navigation, or the page's scripts would already have run without it.
+  if (init) await page.addInitScript(init[0], init[1]);
   page.on('pageerror', (e) => errors.push(`page error: ${e.message}`));
   page.on('console', (m) => {
     if (m.type() === 'error' && !/favicon/i.test(`${m.text()} ${m.location().url}`)) errors.push(`console error: ${m.text()}`);

@@ -2,12 +2,10 @@
 // for the browser's (injected before the page runs), the test speaks the tracker's protocol
 // (design.md §4) to it, and the ears say where a source straight ahead went.
 import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { launchChromium, openWalkthrough, waitForSound, averageLevels } from './browser.js';
+import { openWalkthrough, averageLevels } from './browser.js';
+import { useBrowser, chooseFixtureScene, startSound, fixturePath, readJson } from './support.js';
 
-const fixture = (name) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
-const scene = JSON.parse(readFileSync(fixture('ahead-noise.json'), 'utf8'));
+const scene = readJson(fixturePath('ahead-noise.json'));
 const room = scene[0];
 const source = scene[1];
 const TRACKER = 'MrHeadTracker';
@@ -142,35 +140,15 @@ function installFakeMidi(inputName) {
 
 // ---- page helpers ------------------------------------------------------------------------------
 
-/** @type {import('playwright-core').Browser} */
-let browser;
+const browser = useBrowser();
 
-beforeAll(async () => { browser = await launchChromium(); });
-afterAll(async () => { await browser?.close(); });
-
-/**
- * openWalkthrough on a page whose MIDI access is the fake (the init script must be in place
- * before the first navigation, so the browser handed over adds it to every new page).
- */
-async function openWithFakeMidi() {
-  const withFake = {
-    newPage: async (/** @type {any} */ options) => {
-      const p = await browser.newPage(options);
-      await p.addInitScript(installFakeMidi, TRACKER);
-      return p;
-    },
-  };
-  return openWalkthrough(/** @type {any} */ (withFake), inject('baseUrl'));
-}
+/** openWalkthrough on a page whose MIDI access is the fake. */
+const openWithFakeMidi = () => openWalkthrough(browser, inject('baseUrl'), { init: [installFakeMidi, TRACKER] });
 
 /** @param {import('playwright-core').Page} page */
 async function loadSceneAndPlay(page) {
-  await page.setInputFiles('#scene-file', [fixture('ahead-noise.json'), fixture('noise-mono.wav')]);
-  // A hook, not a test: expect.poll is for tests only.
-  await page.waitForFunction((name) => /** @type {any} */ (window).__walkthrough.app.scene?.objects[0]?.name === name,
-    source.name, { timeout: 10_000 });
-  await page.click('#play-button');
-  await waitForSound(page, 1e-3, 5000);
+  await chooseFixtureScene(page, 'ahead-noise.json');
+  await startSound(page);
   await page.waitForTimeout(300); // past the fade-in
 }
 

@@ -2,12 +2,10 @@
 // stutter): the image-source order is lowered on load, a heavier setting is refused, and the user
 // is told why. The thresholds come from the page's benchmark cost model; the scene here is 500
 // sources, which at image order 1 means 3500 paths — many times what one core renders.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { launchChromium, openWalkthrough } from './browser.js';
+import { useWalkthrough, fixturePath as fixture } from './support.js';
 
-const fixture = (name) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
 const N = 500;
 const crowd = [
   { type: 'room', width: 60, length: 60, height: 10, listenerStart: { x: 30, y: 5 } },
@@ -17,20 +15,7 @@ const crowd = [
   })),
 ];
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-});
-afterAll(async () => { await browser?.close(); });
-
-const app = (fn) => page.evaluate(fn);
+const { page, errors, app } = useWalkthrough();
 
 describe('a 500-source scene', () => {
   it('loads at image order 0 (lowered from the default 1) and says so', async () => {

@@ -1,27 +1,16 @@
 // Walking with the mouse and the arrow keys moves the listener where the room view says it should.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { launchChromium, openWalkthrough, roomPointOnPage } from './browser.js';
+import { describe, it, expect } from 'vitest';
+import { roomPointOnPage } from './browser.js';
+import { useWalkthrough, readJson, repoPath } from './support.js';
 
 const WALK = 1.4; // m/s, the walking speed the brief and docs promise
 const TURN = Math.PI / 2; // rad/s
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-});
-afterAll(async () => { await browser?.close(); });
+const { page, errors } = useWalkthrough();
 
 /** @returns {Promise<{x:number, y:number, yaw:number}>} */
 const pose = () => page.evaluate(() => { const p = /** @type {any} */ (window).__walkthrough.app.pose; return { x: p.x, y: p.y, yaw: p.yaw }; });
-const defaultRoom = JSON.parse(readFileSync(new URL('../../scenes/paper-fig2.json', import.meta.url), 'utf8'))[0];
+const defaultRoom = readJson(repoPath('scenes/paper-fig2.json'))[0];
 /** The default scene's room, as its file says. */
 const room = async () => ({ width: defaultRoom.width, length: defaultRoom.length });
 

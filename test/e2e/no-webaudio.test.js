@@ -1,12 +1,9 @@
 // A browser without Web Audio (or without Web MIDI) still gets the page: the room, the listener
 // and a sentence saying what is missing — never a blank page or an exception.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { launchChromium } from './browser.js';
+import { describe, it, expect, inject } from 'vitest';
+import { useBrowser } from './support.js';
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-beforeAll(async () => { browser = await launchChromium(); });
-afterAll(async () => { await browser?.close(); });
+const browser = useBrowser();
 
 describe('without Web Audio', () => {
   it('shows the scene, says why it is silent, and Start does nothing harmful', async () => {

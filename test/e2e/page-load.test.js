@@ -1,28 +1,15 @@
 // The page loads cleanly with the default scene and HRTF, and Start/Pause really start and stop sound.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { launchChromium, openWalkthrough, waitForSound } from './browser.js';
+import { describe, it, expect } from 'vitest';
+import { waitForSound } from './browser.js';
+import { useWalkthrough, readJson, repoPath, speakerCount } from './support.js';
 
 /** The default scene as shipped: its object list fixes how many speakers and paths the page builds. */
-const defaultScene = JSON.parse(readFileSync(new URL('../../scenes/paper-fig2.json', import.meta.url), 'utf8'));
-const monos = defaultScene.filter((o) => o.type === 'mono').length;
-const arrays = defaultScene.filter((o) => o.type === 'fourChannelArray').length;
-const speakers = monos + 4 * arrays;
+const defaultScene = readJson(repoPath('scenes/paper-fig2.json'));
+const speakers = speakerCount(defaultScene);
 // A shoebox has 6 first-order images per source (one per wall); the page starts at image order 1.
 const paths = speakers * (1 + 6);
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-});
-afterAll(async () => { await browser?.close(); });
+const { page, errors } = useWalkthrough();
 
 describe('the page as it opens', () => {
   it('loads without page or console errors', async () => {

@@ -1,34 +1,15 @@
 // "Render WAV" in the page: the downloaded file is read back in Node and checked against what the
 // page promised — the context's rate, the chosen (or recorded) duration, and the source's side.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
+import { describe, it, expect } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { launchChromium, openWalkthrough, waitForSound } from './browser.js';
+import { useWalkthrough, startSound } from './support.js';
 import { decodeWav } from '../../src/io/wav.js';
-
-const fixture = (name) => fileURLToPath(new URL(`fixtures/${name}`, import.meta.url));
-const scene = JSON.parse(readFileSync(fixture('left-noise.json'), 'utf8'));
-const source = scene[1];
 
 const QUANTUM = 128; // frames: a render may be rounded to whole render quanta
 // As in balance.test.js: 2 m to the side, broadband noise keeps an ILD above 6 dB.
 const CLEAR = 2;
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-  await page.setInputFiles('#scene-file', [fixture('left-noise.json'), fixture('noise-mono.wav')]);
-  await page.waitForFunction((name) => /** @type {any} */ (window).__walkthrough.app.scene?.objects[0]?.name === name,
-    source.name, { timeout: 10_000 });
-});
-afterAll(async () => { await browser?.close(); });
+const { page, errors } = useWalkthrough({ scene: 'left-noise.json' });
 
 /**
  * Clicks "Render WAV" and decodes the file the page downloads.
@@ -49,8 +30,7 @@ const allFinite = (x) => x.every((v) => Number.isFinite(v));
 
 describe('Render WAV of the current pose', () => {
   it('downloads 2 s of stereo at the context rate, louder on the side of the source', async () => {
-    await page.click('#play-button');
-    await waitForSound(page, 1e-3, 5000);
+    await startSound(page);
     await page.fill('#render-duration', '2');
     const wav = await renderAndDownload();
     const rate = await page.evaluate(() => /** @type {any} */ (window).__walkthrough.status().sampleRate);

@@ -1,15 +1,14 @@
 // The README's screenshots, taken from the built page while it plays; each view is checked first,
 // so a broken page cannot end up in the README. Refresh them with
 // `UPDATE_SCREENSHOTS=1 npx vitest run --project e2e test/e2e/screenshots.test.js`.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
+import { describe, it, expect, beforeAll, inject } from 'vitest';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { launchChromium, openWalkthrough, waitForSound, roomPointOnPage } from './browser.js';
+import { openWalkthrough, waitForSound, roomPointOnPage } from './browser.js';
+import { useBrowser, startSound, readJson, repoPath, speakerCount } from './support.js';
 
-const outDir = fileURLToPath(new URL('../../docs/screenshots/', import.meta.url));
-const hall = JSON.parse(readFileSync(new URL('../../scenes/ensemble-hall.json', import.meta.url), 'utf8'));
-const fig2Room = JSON.parse(readFileSync(new URL('../../scenes/paper-fig2.json', import.meta.url), 'utf8'))[0];
-const hallSpeakers = hall.reduce((n, o) => n + (o.type === 'mono' ? 1 : o.type === 'fourChannelArray' ? 4 : 0), 0);
+const outDir = repoPath('docs/screenshots/');
+const fig2Room = readJson(repoPath('scenes/paper-fig2.json'))[0];
+const hallSpeakers = speakerCount(readJson(repoPath('scenes/ensemble-hall.json')));
 const SECOND_ORDER_PATHS_PER_SPEAKER = 1 + 6 + 18; // direct, 6 walls, 18 two-wall images of a shoebox
 
 /**
@@ -23,14 +22,8 @@ function pngSize(png) {
   return { width: png.readUInt32BE(16), height: png.readUInt32BE(20) };
 }
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-
-beforeAll(async () => {
-  mkdirSync(outDir, { recursive: true });
-  browser = await launchChromium();
-});
-afterAll(async () => { await browser?.close(); });
+const browser = useBrowser();
+beforeAll(() => { mkdirSync(outDir, { recursive: true }); });
 
 /**
  * @param {import('playwright-core').Page} page
@@ -52,8 +45,7 @@ describe('README screenshots', () => {
   it('walkthrough.png: the default scene playing at 1280×720', async () => {
     const viewport = { width: 1280, height: 720 };
     const { page, errors } = await openWalkthrough(browser, inject('baseUrl'), { viewport });
-    await page.click('#play-button');
-    await waitForSound(page, 1e-3, 5000);
+    await startSound(page);
     await expect.poll(() => page.textContent('#status')).toContain('audio running');
     expect(await page.isHidden('#problems')).toBe(true);
     await shoot(page, 'walkthrough.png', viewport);

@@ -1,10 +1,8 @@
 // Changing the Ambisonics type, order, image sources and decoder while playing never breaks the sound.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { readFileSync } from 'node:fs';
-import { launchChromium, openWalkthrough, waitForSound } from './browser.js';
+import { describe, it, expect } from 'vitest';
+import { useWalkthrough, expectFlowing as flowing, readJson, repoPath, speakerCount } from './support.js';
 
-const defaultScene = JSON.parse(readFileSync(new URL('../../scenes/paper-fig2.json', import.meta.url), 'utf8'));
-const speakers = defaultScene.reduce((n, o) => n + (o.type === 'mono' ? 1 : o.type === 'fourChannelArray' ? 4 : 0), 0);
+const speakers = speakerCount(readJson(repoPath('scenes/paper-fig2.json')));
 
 /** Channels of each type (docs/conventions.md): full sphere, circle, circle plus first-order height. */
 const channels = { '3D': (n) => (n + 1) ** 2, '2D': (n) => 2 * n + 1, mixed: (n) => 2 * n + 2 };
@@ -15,20 +13,7 @@ const images = (k) => {
   return n - 1;
 };
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-  await page.click('#play-button');
-  await waitForSound(page, 1e-3, 5000);
-});
-afterAll(async () => { await browser?.close(); });
+const { page, errors } = useWalkthrough({ play: true });
 
 /** @returns {Promise<{channels:number, paths:number, type:string, order:number, imageOrder:number}>} */
 const planNow = () => page.evaluate(() => {
@@ -36,14 +21,8 @@ const planNow = () => page.evaluate(() => {
   return { channels: p.channels, paths: p.paths.length, type: p.settings.type, order: p.settings.order, imageOrder: p.settings.imageOrder };
 });
 
-/** After a switch: the sound must be flowing, and still changing (not a frozen analyser). */
-async function expectFlowing() {
-  await page.waitForTimeout(250); // past the crossfade to the new graph
-  const a = await waitForSound(page, 1e-3, 3000);
-  await page.waitForTimeout(120);
-  const b = await waitForSound(page, 1e-3, 3000);
-  expect(b).not.toEqual(a);
-}
+/** After a switch, past the crossfade to the new graph: the sound must be flowing, and still changing. */
+const expectFlowing = () => flowing(page, 250);
 
 describe('type and order while playing', () => {
   const cases = [

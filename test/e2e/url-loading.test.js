@@ -1,23 +1,10 @@
 // The "From URL" field loads a scene or a SOFA file by address; a bad address is reported and
 // whatever was loaded stays.
-import { describe, it, expect, beforeAll, afterAll, inject } from 'vitest';
-import { launchChromium, openWalkthrough } from './browser.js';
+import { describe, it, expect } from 'vitest';
+import { useWalkthrough } from './support.js';
 
-/** @type {import('playwright-core').Browser} */
-let browser;
-/** @type {import('playwright-core').Page} */
-let page;
-/** @type {string[]} */
-let errors;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-  ({ page, errors } = await openWalkthrough(browser, inject('baseUrl')));
-});
-afterAll(async () => { await browser?.close(); });
-
+const { page, errors, app } = useWalkthrough();
 const load = async (url) => { await page.fill('#url-input', url); await page.click('#url-form button'); };
-const app = (fn) => page.evaluate(fn);
 
 describe('loading by URL', () => {
   it('a SOFA URL replaces the HRTF (parsed in the worker) and names it', async () => {
