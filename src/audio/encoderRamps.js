@@ -8,8 +8,10 @@ export class EncoderRamps {
    * @param {{postMessage: (msg:any, transfer?:Transferable[]) => void}} port  the worklet's port
    * @param {number} size        gain entries
    * @param {number} sampleRate  of the context: times become absolute frames
+   * @param {ArrayLike<number>} [initial]  the values before any point (default 0), as the
+   *   processor holds them: where a NaN first target is taken from
    */
-  constructor(port, size, sampleRate) {
+  constructor(port, size, sampleRate, initial) {
     if (!port || typeof port.postMessage !== 'function') throw new TypeError('EncoderRamps: the encoder node has no message port');
     if (!(sampleRate > 0)) throw new RangeError(`EncoderRamps: sampleRate must be positive, got ${sampleRate}`);
     this.port = port;
@@ -17,6 +19,7 @@ export class EncoderRamps {
     this.syncs = 0;
     /** @type {Float32Array} where the gains are heading: the values of the last point */
     this.target = new Float32Array(size);
+    if (initial) this.target.set(initial);
     /** time of the last point, s */
     this.lastTime = 0;
   }

@@ -1,7 +1,7 @@
 // The 'worklet' encoder of one path set: lanes -> ChannelMergers -> one encoder AudioWorkletNode
-// -> encoder buses. Path chains hand their last node (or NFC node) to connectPath() and their
-// gains to writePath(); PathSet sends all gains of a tick in one message (commit).
-import { encoderLayout } from './encoderLayout.js';
+// -> encoder buses. Path chains hand their last node to connectPath() and their gains (and NFC
+// distance) to writePath(); PathSet sends all of a tick in one message (commit).
+import { encoderLayout, NFC_START_DISTANCE, NFC_MIN_DISTANCE } from './encoderLayout.js';
 import { EncoderRamps } from './encoderRamps.js';
 import { LANES_PER_MERGER } from '../plan/nodeCounts.js';
 
@@ -26,42 +26,44 @@ export class WorkletEncoder {
     this.node = null;
     /** @type {EncoderRamps|null} */
     this.ramps = null;
-    this.values = new Float32Array(this.layout.pairs);
+    const { pairs, width } = this.layout;
+    this.values = new Float32Array(width).fill(NFC_START_DISTANCE, pairs);
     if (paths.length === 0) return;
     const node = registry.add('encoderWorklets', createNode(this.layout));
     this.nodes.push(node);
     this.mergers.forEach((m, i) => m.connect(node, 0, i));
     buses.forEach((bus, c) => node.connect(bus, c, 0));
     this.node = node;
-    this.ramps = new EncoderRamps(node.port, this.layout.pairs, ctx.sampleRate);
+    this.ramps = new EncoderRamps(node.port, width, ctx.sampleRate, this.values);
   }
 
   /**
    * @param {number} i  path index
-   * @param {AudioNode} last  the chain's last node (gain or low-pass)
-   * @param {AudioNode|null} nfc  its NFC node: output n feeds the degree-n lane
+   * @param {AudioNode} last  the chain's last node (gain or low-pass); an NFC path's too, its
+   *   filters run in the worklet
    */
-  connectPath(i, last, nfc) {
-    this.layout.pathLanes[i].forEach((lane, n) => {
-      const merger = this.mergers[(lane / LANES_PER_MERGER) | 0];
-      const input = lane % LANES_PER_MERGER;
-      if (nfc) nfc.connect(merger, n, input);
-      else last.connect(merger, 0, input);
-    });
+  connectPath(i, last) {
+    for (const lane of this.layout.pathLanes[i]) {
+      last.connect(this.mergers[(lane / LANES_PER_MERGER) | 0], 0, lane % LANES_PER_MERGER);
+    }
   }
 
   /**
-   * Stage one path's gains: Y_c(direction), times the near-field weight for degree > 0.
+   * Stage one path's gains: Y_c(direction), times the near-field weight for degree > 0; and, for
+   * an NFC path, the distance its filters use.
    * @param {number} i
    * @param {ArrayLike<number>} sh
    * @param {number} near
+   * @param {number} [distance]  m; NaN or Infinity keeps the last one
    */
-  writePath(i, sh, near) {
-    const { pathOffset, pairChannel } = this.layout;
+  writePath(i, sh, near, distance = NaN) {
+    const { pathOffset, pairChannel, pathDistance } = this.layout;
     for (let k = pathOffset[i]; k < pathOffset[i + 1]; k++) {
       const c = pairChannel[k];
       this.values[k] = this.degrees[c] > 0 ? sh[c] * near : sh[c];
     }
+    // Non-finite stays non-finite here so the ramps keep the last distance, as SmoothParam would.
+    if (pathDistance[i] >= 0) this.values[pathDistance[i]] = Number.isFinite(distance) ? Math.max(NFC_MIN_DISTANCE, distance) : NaN;
   }
 
   /**

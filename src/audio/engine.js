@@ -54,7 +54,7 @@ export class WalkEngine {
     this.registry = new NodeRegistry();
     this.refRadius = options.refRadius ?? 1;
     this.createNfc = nfcFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode, this.refRadius);
-    this.createEncoder = encoderFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode);
+    this.createEncoder = encoderFactory(ctx, options.AudioWorkletNode ?? globalThis.AudioWorkletNode, { refRadius: this.refRadius });
     /** every runtime clamp, stated (notes.list()) */
     this.notes = new ClampNotes();
 

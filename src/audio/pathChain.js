@@ -1,7 +1,8 @@
 // The signal chain of one propagation path (direct sound or image source):
-// delay (eq. 7, Doppler from its ramps) -> gain (eqs. 5, 6) -> reflection low-pass -> NFC ->
-// one encoder gain per Ambisonics channel, summed on the encoder buses ('nodes' encoder), or a lane
-// of the path set's encoder worklet ('worklet' encoder, src/audio/encoderWorklet.js).
+// delay (eq. 7, Doppler from its ramps) -> gain (eqs. 5, 6) -> reflection low-pass -> NFC node ->
+// one encoder gain per Ambisonics channel, summed on the encoder buses ('nodes' encoder), or
+// -> one lane of the path set's encoder worklet, which also runs the NFC filters ('worklet'
+// encoder, src/audio/encoderWorklet.js).
 import { SmoothParam } from './smoothParam.js';
 
 // Web Audio's biquad Q for low-pass is in dB: -3.01 dB is Q = 1/sqrt(2), Butterworth, so the
@@ -22,7 +23,7 @@ export class PathChain {
    * @param {{maxDelay:number, degrees:ArrayLike<number>, buses:AudioNode[],
    *   createNfc?: ((maxDegree:number) => AudioWorkletNode)|null,
    *   encoder?: {worklet: import('./encoderWorklet.js').WorkletEncoder, index: number}|null}} options
-   *   degrees: degree of each channel; createNfc: needed only when path.nfc; encoder: the path
+   *   degrees: degree of each channel; createNfc: needed only when path.nfc without encoder; encoder: the path
    *   set's encoder worklet and this path's index in it (no encoder GainNodes are built then)
    */
   constructor(ctx, registry, path, { maxDelay, degrees, buses, createNfc = null, encoder = null }) {
@@ -54,7 +55,8 @@ export class PathChain {
     /** @type {SmoothParam|null} */
     this.nfcDistance = null;
     let nfc = null;
-    if (path.nfc) {
+    // With the worklet encoder the NFC filters run inside it: no node here.
+    if (path.nfc && !encoder) {
       if (!createNfc) throw new Error(`PathChain: path ${path.id} asks for NFC but no NFC node factory was given`);
       const maxDegree = Math.max(0, ...Array.from(degrees));
       nfc = add('nfc', createNfc(maxDegree));
@@ -65,7 +67,7 @@ export class PathChain {
     this.encoders = [];
     this.worklet = encoder;
     if (encoder) {
-      encoder.worklet.connectPath(encoder.index, last, nfc);
+      encoder.worklet.connectPath(encoder.index, last);
       return;
     }
     for (let c = 0; c < degrees.length; c++) {
@@ -115,7 +117,7 @@ export class PathChain {
     if (this.nfcDistance) set(this.nfcDistance, frame.nfcDistance[i]);
     const near = frame.nearField[i];
     // The worklet's gains are staged here and sent for the whole set at once (PathSet.update).
-    if (this.worklet) this.worklet.worklet.writePath(this.worklet.index, sh, near);
+    if (this.worklet) this.worklet.worklet.writePath(this.worklet.index, sh, near, frame.nfcDistance[i]);
     for (let c = 0; c < this.encoders.length; c++) {
       set(this.encoders[c], this.degrees[c] > 0 ? sh[c] * near : sh[c]);
     }

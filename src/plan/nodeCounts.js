@@ -19,8 +19,12 @@ export const delayCount = (paths) => paths.length;
 export const pathGainCount = (paths) => paths.length;
 /** @param {PathLike[]} paths a BiquadFilterNode on reflected paths only */
 export const lowpassCount = (paths) => paths.filter((p) => p.order > 0).length;
-/** @param {PathLike[]} paths one AudioWorkletNode per path with NFC */
-export const nfcCount = (paths) => paths.filter((p) => p.nfc).length;
+/**
+ * One AudioWorkletNode per path with NFC with the 'nodes' encoder; none with 'worklet', whose
+ * processor runs the NFC filters itself.
+ * @param {PathLike[]} paths @param {EncoderMode} [encoder]
+ */
+export const nfcCount = (paths, encoder = 'nodes') => (encoder === 'worklet' ? 0 : paths.filter((p) => p.nfc).length);
 /**
  * One GainNode per path and channel (eq. 1) with the 'nodes' encoder; none with 'worklet', where
  * the encoder worklet applies every gain.
@@ -28,17 +32,17 @@ export const nfcCount = (paths) => paths.filter((p) => p.nfc).length;
  */
 export const encoderGainCount = (paths, channels, encoder = 'nodes') => (encoder === 'worklet' ? 0 : paths.length * channels);
 /**
- * Mono signals the encoder worklet reads: one per plain path, one per degree 0..N (its NFC node's
- * outputs) per NFC path, since degree-n channels must take NFC output n.
- * @param {{nfc:boolean}[]} paths @param {number} maxDegree  the order N
+ * Mono signals the encoder worklet reads: one per path, NFC or not (the worklet filters an NFC
+ * lane per degree itself).
+ * @param {{nfc:boolean}[]} paths
  */
-export const encoderLaneCount = (paths, maxDegree) => paths.reduce((n, p) => n + (p.nfc ? maxDegree + 1 : 1), 0);
+export const encoderLaneCount = (paths) => paths.length;
 /**
  * ChannelMergers feeding the encoder worklet, one per 32 lanes (each is one worklet input).
- * @param {PathLike[]} paths @param {number} maxDegree @param {EncoderMode} [encoder]
+ * @param {PathLike[]} paths @param {EncoderMode} [encoder]
  */
-export const encoderMergerCount = (paths, maxDegree, encoder = 'nodes') => (
-  encoder === 'worklet' ? Math.ceil(encoderLaneCount(paths, maxDegree) / LANES_PER_MERGER) : 0);
+export const encoderMergerCount = (paths, encoder = 'nodes') => (
+  encoder === 'worklet' ? Math.ceil(encoderLaneCount(paths) / LANES_PER_MERGER) : 0);
 /**
  * One encoder AudioWorkletNode per path set (it has as many inputs as mergers), none without paths.
  * @param {PathLike[]} paths @param {EncoderMode} [encoder]
@@ -86,10 +90,10 @@ export function nodeCounts({ buffers, paths, type, order, channels, encoder = 'n
     delays: delayCount(paths),
     pathGains: pathGainCount(paths),
     lowpasses: lowpassCount(paths),
-    nfc: nfcCount(paths),
+    nfc: nfcCount(paths, encoder),
     encoderGains: encoderGainCount(paths, channels, encoder),
     ...(encoder === 'worklet' ? {
-      encoderMergers: encoderMergerCount(paths, order, encoder),
+      encoderMergers: encoderMergerCount(paths, encoder),
       encoderWorklets: encoderWorkletCount(paths, encoder),
     } : {}),
     encoderBuses: encoderBusCount(channels),

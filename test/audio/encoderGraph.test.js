@@ -46,40 +46,47 @@ describe('engine graph with the encoder worklet', () => {
 
   it('counts by hand: 3D order 4, first-order images, NFC on one object', () => {
     const plan = planOf(scene, { type: '3D', order: 4, imageOrder: 1, nfc: true, ...W });
-    // 6 speakers x 7 paths = 42; object a's 7 paths have NFC: 5 lanes each (degrees 0..4), the
-    // other 35 one lane each: 70 lanes in mergers of 32, 32, 6. No encoder GainNodes at all.
+    // 6 speakers x 7 paths = 42, one lane each (object a's 7 NFC paths too, filtered inside the
+    // worklet): mergers of 32 and 10. No encoder GainNodes and no NFC nodes at all.
     expect(plan.paths.length).toBe(42);
+    expect(plan.paths.filter((p) => p.nfc).length).toBe(7);
     expect(plan.counts.encoderGains).toBe(0);
-    expect(plan.counts.encoderMergers).toBe(3);
+    expect(plan.counts.nfc).toBe(0);
+    expect(plan.counts.encoderMergers).toBe(2);
     expect(plan.counts.encoderWorklets).toBe(1);
     const nodes = nodeCounts({ buffers: plan.buffers, paths: plan.paths, type: '3D', order: 4, channels: 25 });
-    expect(nodes.total - plan.counts.total).toBe(42 * 25 - 3 - 1);
+    expect(nodes.nfc).toBe(7);
+    expect(nodes.total - plan.counts.total).toBe(42 * 25 + 7 - 2 - 1);
     const { ctx } = engineFor(plan);
+    expect(ctx.nodes.filter((n) => n.name === 'walkthrough-nfc').length).toBe(0);
     const worklet = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
-    expect(worklet.options.numberOfInputs).toBe(3);
+    expect(worklet.options.numberOfInputs).toBe(2);
     expect(worklet.options.numberOfOutputs).toBe(25);
     expect(worklet.options.channelCount).toBe(32);
     expect(worklet.options.channelCountMode).toBe('explicit');
     expect(worklet.options.channelInterpretation).toBe('discrete');
-    expect(ctx.nodes.filter((n) => n.kind === 'merger').map((m) => m.inputs).sort()).toEqual([32, 32, 6]);
+    expect(ctx.nodes.filter((n) => n.kind === 'merger').map((m) => m.inputs).sort()).toEqual([10, 32]);
   });
 
-  it('routes NFC output n to a lane that feeds exactly the degree-n channels', () => {
+  it('gives an NFC path one lane and tells the worklet which lanes to filter, with what radius', () => {
     const plan = planOf(scene, { type: '3D', order: 2, imageOrder: 0, nfc: true, ...W });
     const { ctx } = engineFor(plan);
     const enc = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
-    const nfc = ctx.nodes.find((n) => n.name === 'walkthrough-nfc');
+    expect(ctx.nodes.find((n) => n.name === 'walkthrough-nfc')).toBeUndefined();
+    const { laneChannels, nfc } = enc.options.processorOptions;
+    // Every path, NFC or not, is one lane into all 9 channels.
+    expect(laneChannels.length).toBe(plan.paths.length);
+    for (const l of laneChannels) expect(l).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8]);
+    const nfcPaths = plan.paths.flatMap((p, i) => (p.nfc ? [i] : []));
+    expect(nfcPaths.length).toBe(1);
+    expect(nfc.lanes).toEqual(nfcPaths);
+    expect(nfc.degrees).toEqual([0, 1, 1, 1, 2, 2, 2, 2, 2]);
+    expect(nfc.refRadius).toBe(1.5);
+    // The path's delay -> gain chain ends in its merger input, with nothing in between.
     const merger = ctx.nodes.find((n) => n.kind === 'merger');
-    const lanes = enc.options.processorOptions.laneChannels;
-    const byOutput = nfc.connections.map((c) => ({ n: c.output, lane: c.input, dest: c.dest }));
-    expect(byOutput.map((b) => b.n).sort()).toEqual([0, 1, 2]);
-    const acnOfDegree = [[0], [1, 2, 3], [4, 5, 6, 7, 8]];
-    for (const { n, lane, dest } of byOutput) {
-      expect(dest).toBe(merger);
-      expect(lanes[lane]).toEqual(acnOfDegree[n]);
-    }
-    // Plain paths: one lane into all 9 channels; every worklet output c feeds its own bus.
-    expect(lanes.filter((l) => l.length === 9).length).toBe(plan.paths.length - 1);
+    const into = ctx.nodes.filter((n) => n.connections && n.connections.some((c) => c.dest === merger && c.input === nfcPaths[0]));
+    expect(into.length).toBe(1);
+    expect(into[0].kind).toBe('gain');
     expect(enc.connections.map((c) => c.output).sort((a, b) => a - b)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8]);
   });
 
@@ -95,7 +102,8 @@ describe('engine graph with the encoder worklet', () => {
     const points = ctx.messages.filter((m) => m.msg.type === 'points');
     expect(points.length).toBeGreaterThan(10);
     for (const { msg } of points) {
-      expect(msg.values.length).toBe(msg.frames.length * plan.paths.length * 16);
+      // Per point: paths x 16 gains, then one NFC distance per NFC path.
+      expect(msg.values.length).toBe(msg.frames.length * (plan.paths.length * 16 + plan.paths.filter((p) => p.nfc).length));
       expect(msg.values.every(Number.isFinite)).toBe(true);
       expect(msg.frames.every(Number.isFinite)).toBe(true);
     }

@@ -71,8 +71,9 @@ describe('encoder worklet against GainNode encoders (node-web-audio-api)', () =>
     const s = { type: '3D', order: 2, imageOrder: 0, nfc: true };
     const nodes = await render(near, { ...s, encoder: 'nodes' }, still, 0.15, true);
     const worklet = await render(near, { ...s, encoder: 'worklet' }, still, 0.15, true);
-    expect(worklet.nodeCounts.nfc).toBe(1);
-    // 3 lanes for the NFC path (degrees 0, 1, 2) + 1 for the plain one: one merger.
+    // The worklet filters the NFC lane itself: no NFC node, one lane per path, one merger.
+    expect(nodes.nodeCounts.nfc).toBe(1);
+    expect(worklet.nodeCounts.nfc ?? 0).toBe(0);
     expect(worklet.nodeCounts.encoderMergers).toBe(1);
     // node-web-audio-api runs a worklet's first quanta before its parameters apply: skip them.
     const from = 2400;
@@ -81,5 +82,37 @@ describe('encoder worklet against GainNode encoders (node-web-audio-api)', () =>
       expect(maxAbs(a), `ACN ${c}`).toBeGreaterThan(1e-3);
       expect(maxDiff(a, b), `ACN ${c}`).toBeLessThan(1e-5);
     }
+  });
+
+  it('NFC inside the worklet, walking listener, 3D order 3: no NFC node, the same output within 1e-5', async () => {
+    // The listener walks from 2.5 m to 0.47 m of the NFC source and turns: the NFC distance ramps
+    // every tick, down into the boost clamp (R·10^(-24/60) = 0.6 m), so the worklet's filters are
+    // recomputed per quantum while their state carries over. The source sits above ear height: at
+    // elevation 0 ACN 6's gain would stay exactly constant for ticks, where the worklet's one
+    // timeline and per-GainNode timelines differ by design (docs/engine.md), not by NFC.
+    const src = { x: 4.2, y: 5.4, z: 1.9 };
+    const near = [mono({ name: 'n', position: src, NFC: 1 }), objects[1]];
+    const walk = [{ t: 0, x: 6.6, y: 4.6, z: 1.6, yaw: 150 }, { t: 0.35, x: 4.5, y: 5.2, z: 1.6, yaw: 210 }];
+    const s = { type: '3D', order: 3, imageOrder: 0 };
+    const nodes = await render(near, { ...s, nfc: true, encoder: 'nodes' }, walk, 0.35, true);
+    const worklet = await render(near, { ...s, nfc: true, encoder: 'worklet' }, walk, 0.35, true);
+    const plain = await render(near, { ...s, nfc: false, encoder: 'nodes' }, walk, 0.35, true);
+    expect(nodes.nodeCounts.nfc).toBe(1);
+    expect(worklet.nodeCounts.nfc ?? 0).toBe(0);
+    expect(worklet.nodeCounts.encoderWorklets).toBe(1);
+    // node-web-audio-api applies the NFC node's distance only after its first quanta.
+    const from = 2400;
+    const tail = (x) => x.subarray(from);
+    let nfcEffect = 0;
+    for (let c = 0; c < 16; c++) {
+      const a = tail(nodes.hoa[c]), b = tail(worklet.hoa[c]);
+      expect(maxAbs(a), `ACN ${c}`).toBeGreaterThan(1e-3);
+      expect(maxDiff(a, b), `ACN ${c}`).toBeLessThan(1e-5);
+      nfcEffect = Math.max(nfcEffect, maxDiff(a, tail(plain.hoa[c])));
+    }
+    // The comparison is sensitive: NFC itself changes the stream by far more than the bound.
+    expect(nfcEffect).toBeGreaterThan(1e-2);
+    expect(maxDiff(tail(nodes.left), tail(worklet.left))).toBeLessThan(1e-5);
+    expect(maxDiff(tail(nodes.right), tail(worklet.right))).toBeLessThan(1e-5);
   });
 });

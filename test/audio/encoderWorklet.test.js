@@ -9,11 +9,10 @@ import { NodeRegistry } from '../../src/audio/nodeRegistry.js';
 const RATE = 48000;
 
 /**
- * An encoder worklet on its own: lane sources are ConstantSourceNodes (or, for an NFC-like path, a
- * splitter whose output n carries its own constant), the C outputs go to destination channels.
- * `drive(encoder, ctx)` stages and commits gains before rendering.
+ * An encoder worklet on its own: lane sources are ConstantSourceNodes, the C outputs go to
+ * destination channels. `drive(encoder, ctx)` stages and commits gains before rendering.
  */
-async function renderEncoder({ paths, degrees, lane, frames = 2048, drive, extra }) {
+async function renderEncoder({ paths, degrees, lane, frames = 2048, drive, extra, nfc = null }) {
   const C = degrees.length;
   // One spare channel at the end, for a reference graph (extra).
   const ctx = new OfflineAudioContext({ numberOfChannels: C + 1, length: frames, sampleRate: RATE });
@@ -22,20 +21,9 @@ async function renderEncoder({ paths, degrees, lane, frames = 2048, drive, extra
   const out = ctx.createChannelMerger(C + 1);
   out.connect(ctx.destination);
   const buses = Array.from({ length: C }, (_, c) => { const g = ctx.createGain(); g.connect(out, 0, c); return g; });
-  const encoder = new WorkletEncoder(ctx, registry, paths, degrees, buses, encoderFactory(ctx, AudioWorkletNode));
-  const maxDegree = Math.max(...degrees);
+  const encoder = new WorkletEncoder(ctx, registry, paths, degrees, buses, encoderFactory(ctx, AudioWorkletNode, nfc));
   const constant = (v) => { const s = ctx.createConstantSource(); s.offset.value = v; s.start(0); return s; };
-  paths.forEach((p, i) => {
-    if (p.nfc) {
-      const m = ctx.createChannelMerger(maxDegree + 1);
-      for (let n = 0; n <= maxDegree; n++) constant(lane(i, n)).connect(m, 0, n);
-      const split = ctx.createChannelSplitter(maxDegree + 1);
-      m.connect(split);
-      encoder.connectPath(i, /** @type {any} */ (null), split);
-    } else {
-      encoder.connectPath(i, constant(lane(i, 0)), null);
-    }
-  });
+  paths.forEach((_, i) => encoder.connectPath(i, constant(lane(i))));
   drive(encoder, ctx);
   if (extra) extra(ctx, out, C);
   await encoder.sync(); // the gains travel by message: render only once they have arrived
@@ -44,29 +32,56 @@ async function renderEncoder({ paths, degrees, lane, frames = 2048, drive, extra
 }
 
 describe('encoder worklet processor (node-web-audio-api)', () => {
-  it('40 paths over two mergers, plain and NFC lanes: output c = sum of lane x gain', async () => {
+  it('40 paths over two mergers, plain and NFC lanes: output c = sum of lane x gain x NFC DC gain', async () => {
     const degrees = [0, 1, 1, 1, 2, 2, 2, 2, 2]; // 3D order 2
     const paths = Array.from({ length: 40 }, (_, i) => ({ nfc: i % 9 === 4 }));
-    const lane = (i, n) => 0.01 * (i + 1) + 0.1 * n;
+    const lane = (i) => 0.01 * (i + 1);
     const sh = (i, c) => Math.cos(1.3 * i + 0.7 * c);
     const near = (i) => 0.5 + i / 80;
+    const R = 1.5, r = (i) => 0.9 + i / 100;
     const { out, registry } = await renderEncoder({
-      paths, degrees, lane,
+      paths, degrees, lane, frames: 4096, nfc: { refRadius: R },
       drive: (enc) => {
-        paths.forEach((_, i) => enc.writePath(i, degrees.map((_, c) => sh(i, c)), near(i)));
+        paths.forEach((_, i) => enc.writePath(i, degrees.map((_, c) => sh(i, c)), near(i), r(i)));
         enc.commit(0, 0);
       },
     });
-    // 40 plain lanes - 5 NFC paths + 5 x 3 degree lanes = 50 lanes: mergers of 32 and 18.
+    // One lane per path, NFC or not: mergers of 32 and 8, and no NFC node.
     expect(registry.counts()).toEqual({ encoderMergers: 2, encoderWorklets: 1 });
     degrees.forEach((n, c) => {
       let expected = 0;
       paths.forEach((p, i) => {
         const g = n > 0 ? sh(i, c) * near(i) : sh(i, c);
-        expected += g * lane(i, p.nfc ? n : 0);
+        // Daniel's NFC filter F_n(r)/F_n(R) tends to (R/r)^n at DC: a constant lane settles there
+        // (its slowest pole, c/R = 229 rad/s, has decayed by e^-19 at 4000 frames).
+        expected += g * lane(i) * (p.nfc ? (R / r(i)) ** n : 1);
       });
-      for (const f of [0, 1000, 2047]) expect(out[c][f], `channel ${c} frame ${f}`).toBeCloseTo(expected, 5);
+      for (const f of [4000, 4095]) expect(out[c][f], `channel ${c} frame ${f}`).toBeCloseTo(expected, 5);
     });
+    // The degree-0 channel is never filtered: exact from the first sample.
+    let w = 0;
+    paths.forEach((_, i) => { w += sh(i, 0) * lane(i); });
+    expect(out[0][0]).toBeCloseTo(w, 6);
+  });
+
+  it('NFC distance: NaN keeps the last one, a distance under the boost limit is held at it', async () => {
+    const R = 1.5;
+    const run = (drive) => renderEncoder({ paths: [{ nfc: true }], degrees: [0, 1, 1, 1], lane: () => 1, frames: 4096, nfc: { refRadius: R }, drive });
+    const kept = await run((enc) => {
+      enc.writePath(0, [1, 1, 0, 0], 1, 1);
+      enc.commit(0, 0);
+      enc.writePath(0, [1, 1, 0, 0], 1, NaN);
+      enc.commit(0.01, 0.001);
+      // Straight to the processor: a point whose distance entry (after the 4 gains) is NaN.
+      enc.node.port.postMessage({ type: 'points', frames: Float64Array.from([600]), steps: Uint8Array.from([1]), values: Float32Array.from([1, 1, 0, 0, NaN]) });
+    });
+    // Degree 1 at DC: R/r with the last valid r = 1 m.
+    expect(kept.out[1][4000]).toBeCloseTo(R / 1, 5);
+    expect(kept.out[0][4000]).toBeCloseTo(1, 6);
+    const clamped = await run((enc) => { enc.writePath(0, [1, 1, 0, 0], 1, 0.05); enc.commit(0, 0); });
+    // 24 dB is the largest boost: the degree-1 DC gain R/r stops at 10^(24/20).
+    expect(clamped.out[1][4000]).toBeCloseTo(10 ** (24 / 20), 4);
+    expect(clamped.out[1].every(Number.isFinite)).toBe(true);
   });
 
   it('a step target over a ramp is a straight line, sample for sample like a GainNode ramp', async () => {
@@ -153,5 +168,9 @@ describe('encoder worklet processor (node-web-audio-api)', () => {
     const layout = { channels: 1, laneChannels: [[0]], mergerSizes: [1] };
     expect(() => encoderFactory(ctx, undefined)(/** @type {any} */ (layout))).toThrow(/needs the context's AudioWorkletNode class/);
     expect(() => encoderFactory(ctx, AudioWorkletNode)(/** @type {any} */ (layout))).toThrow(/loadWorklets/);
+    // NFC lanes without a reference radius: the factory names what to pass.
+    const nfcLayout = { ...layout, nfcLanes: [0], degrees: [0] };
+    expect(() => encoderFactory(ctx, AudioWorkletNode)(/** @type {any} */ (nfcLayout))).toThrow(/needs the NFC reference radius/);
+    expect(() => encoderFactory(ctx, AudioWorkletNode, { refRadius: -1 })(/** @type {any} */ (nfcLayout))).toThrow(/refRadius/);
   });
 });

@@ -18,10 +18,10 @@ function noise(n, seed) {
   return x;
 }
 
-async function render(objects, settings, poses, duration) {
+async function render(objects, settings, poses, duration, hoa = false) {
   const plan = planOf(sceneOf(objects), settings);
   return renderWalk({
-    OfflineAudioContext, AudioWorkletNode, sampleRate: RATE, plan, refRadius: 1.5, poses, duration,
+    OfflineAudioContext, AudioWorkletNode, sampleRate: RATE, plan, refRadius: 1.5, poses, duration, hoa,
     decoder: decoderFor(plan.settings.type, plan.settings.order), prepare: loadWorklets,
     loadBuffers: async (ctx) => plan.buffers.map((_, i) => {
       const b = ctx.createBuffer(1, RATE, RATE);
@@ -50,6 +50,29 @@ describe('walkthrough-encoder worklet in Chromium', () => {
     }
   });
 
+  it('runs NFC inside the worklet: no NFC node, a walk towards an NFC source equals the NFC node + GainNodes', async () => {
+    // From 2.5 m to 0.47 m of the source (into the boost clamp at 0.6 m), turning: the distance
+    // changes every tick, so the filters are recomputed per quantum in both encoders.
+    const near = [mono({ name: 'n', position: { x: 4.2, y: 5.4, z: 1.9 }, NFC: 1 }), objects[1]];
+    const walk = [{ t: 0, x: 6.6, y: 4.6, z: 1.6, yaw: 150 }, { t: 0.35, x: 4.5, y: 5.2, z: 1.6, yaw: 210 }];
+    const s = { type: '3D', order: 3, imageOrder: 0 };
+    const nodes = await render(near, { ...s, nfc: true, encoder: 'nodes' }, walk, 0.35, true);
+    const worklet = await render(near, { ...s, nfc: true, encoder: 'worklet' }, walk, 0.35, true);
+    const plain = await render(near, { ...s, nfc: false, encoder: 'worklet' }, walk, 0.35, true);
+    expect(nodes.nodeCounts.nfc).toBe(1);
+    expect(worklet.nodeCounts.nfc ?? 0).toBe(0);
+    let nfcEffect = 0;
+    for (let c = 0; c < 16; c++) {
+      expect(maxAbs(nodes.hoa[c]), `ACN ${c}`).toBeGreaterThan(1e-3);
+      expect(maxDiff(nodes.hoa[c], worklet.hoa[c]), `ACN ${c}`).toBeLessThan(1e-5);
+      nfcEffect = Math.max(nfcEffect, maxDiff(worklet.hoa[c], plain.hoa[c]));
+    }
+    // NFC changes the stream far more than the bound: the comparison can fail.
+    expect(nfcEffect).toBeGreaterThan(1e-2);
+    expect(maxDiff(nodes.left, worklet.left)).toBeLessThan(1e-5);
+    expect(maxDiff(nodes.right, worklet.right)).toBeLessThan(1e-5);
+  });
+
   it('40 paths over two mergers: output c = sum of lane x gain, and a ramp is a straight line', async () => {
     const degrees = [0, 1, 1, 1];
     const paths = Array.from({ length: 40 }, () => ({ nfc: false }));
@@ -64,7 +87,7 @@ describe('walkthrough-encoder worklet in Chromium', () => {
     paths.forEach((_, i) => {
       const s = new ConstantSourceNode(ctx, { offset: lane(i) });
       s.start(0);
-      enc.connectPath(i, s, null);
+      enc.connectPath(i, s);
       enc.writePath(i, degrees.map((_, c) => sh(i, c)), 0.8);
     });
     enc.commit(0, 0);

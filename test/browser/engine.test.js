@@ -49,7 +49,8 @@ describe('engine in Chromium', () => {
     const out = await render(implementations.native, [mono({ position: { x: 5, y: 6, z: 1.6 }, NFC: 1 })],
       { type: '3D', order: 2, imageOrder: 1, nfc: true },
       [{ t: 0, x: 5, y: 4, z: 1.6, yaw: 90 }, { t: 0.3, x: 5, y: 5.8, z: 1.6, yaw: 150 }], 0.3);
-    expect(out.nodeCounts.nfc).toBe(7);
+    // The 7 NFC paths are filtered inside the encoder worklet: no NFC nodes.
+    expect(out.nodeCounts.nfc ?? 0).toBe(0);
     expect(out.left.every(Number.isFinite) && out.right.every(Number.isFinite)).toBe(true);
     expect(energy(out.left)).toBeGreaterThan(0);
   });

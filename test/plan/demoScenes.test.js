@@ -40,7 +40,7 @@ describe('demo scenes: the plan and the built graph', () => {
         expect(c.splitters).toBe(multiChannelFiles);
         expect(c.delays).toBe(paths);
         expect(c.lowpasses ?? 0).toBe(paths - speakers); // reflections only, none at image order 0
-        expect(c.nfc ?? 0).toBe(s.nfc ? nfcSpeakers * IMAGES[s.imageOrder] : 0);
+        expect(c.nfc ?? 0).toBe(s.nfc && s.encoder === 'nodes' ? nfcSpeakers * IMAGES[s.imageOrder] : 0);
         expect(c.encoderGains ?? 0).toBe(s.encoder === 'nodes' ? paths * C : 0);
         expect(c.convolvers).toBe(C);
         // The graph the engine builds is exactly what the plan listed, kind by kind.
