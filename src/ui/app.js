@@ -14,7 +14,7 @@ import { StatusLine } from './statusLine.js';
 import { bindHeadTracker } from './trackerControls.js';
 import { bindRenderControls } from './renderControls.js';
 import { composeWithUi } from '../headtracker/orientation.js';
-import { estimateLoad } from './loadEstimate.js';
+import { estimatePlanLoad } from './loadEstimate.js';
 import { bindCanvasInput, bindWalkKeys } from './walkInput.js';
 
 const DEG = Math.PI / 180;
@@ -248,7 +248,7 @@ export class App {
    */
   overload(plan) {
     const rate = this.session.ctx?.sampleRate || 48000;
-    const est = estimateLoad({ paths: plan.paths.length, channels: plan.channels, encoder: plan.settings.encoder, nfcPaths: plan.counts.nfc || 0 }, rate);
+    const est = estimatePlanLoad(plan, rate);
     if (est == null || est <= MAX_LOAD) return '';
     const s = plan.settings;
     return `${plan.paths.length} paths at ${s.type} order ${s.order} with image order ${s.imageOrder} would need about `

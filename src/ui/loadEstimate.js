@@ -15,3 +15,15 @@ export function estimateLoad(graph, sampleRate, cost = costModel) {
   const quantumUs = (128 / sampleRate) * 1e6;
   return (graph.paths * (m.a + m.b * graph.channels) + (graph.nfcPaths || 0) * (m.nfc || 0)) / quantumUs;
 }
+
+/**
+ * The estimate for a render plan. NFC paths are counted from the paths, not from NFC nodes: with
+ * the worklet encoder they build no node of their own but still cost their filters.
+ * @param {import('../acoustics/types.js').RenderPlan} plan
+ * @param {number} sampleRate Hz
+ * @param {Parameters<typeof estimateLoad>[2]} [cost]
+ */
+export function estimatePlanLoad(plan, sampleRate, cost) {
+  const nfcPaths = plan.paths.reduce((n, p) => n + (p.nfc ? 1 : 0), 0);
+  return estimateLoad({ paths: plan.paths.length, channels: plan.channels, encoder: plan.settings.encoder, nfcPaths }, sampleRate, cost);
+}

@@ -1,6 +1,6 @@
 // One status line: audio state, rate, load, graph size, settings. Updated at most 4 times a second
 // and always the same number of lines, so the page does not shift while playing.
-import { estimateLoad } from './loadEstimate.js';
+import { estimatePlanLoad } from './loadEstimate.js';
 
 export class StatusLine {
   /** @param {HTMLElement} el */
@@ -20,7 +20,7 @@ export class StatusLine {
     const plan = app.plan;
     const p = app.headPose();
     const audio = s.error ? `audio unavailable: ${s.error}` : `audio ${s.state}${s.sampleRate ? ` @ ${s.sampleRate} Hz` : ''}`;
-    const est = plan && s.sampleRate ? estimateLoad({ paths: plan.paths.length, channels: plan.channels, encoder: plan.settings.encoder, nfcPaths: plan.counts.nfc || 0 }, s.sampleRate) : null;
+    const est = plan && s.sampleRate ? estimatePlanLoad(plan, s.sampleRate) : null;
     const load = s.load != null ? `, load ${(100 * s.load).toFixed(0)} %`
       : est != null ? `, load ≈ ${(100 * est).toFixed(0)} % of a core (benchmark estimate)` : '';
     const underruns = s.underruns != null ? `, underruns ${s.underruns}` : '';
