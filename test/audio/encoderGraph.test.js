@@ -1,29 +1,13 @@
 import { describe, it, expect } from 'vitest';
-import { sceneOf, mono, planOf } from './helpers/scenes.js';
-import { decoderFor, fakeBuffersFor } from './helpers/engineKit.js';
+import { planOf, graphTestScene } from './helpers/scenes.js';
+import { decoderFor, fakeBuffersFor, fakeEngine } from './helpers/engineKit.js';
 import { FakeContext } from './fakeContext.js';
 import { WalkEngine } from '../../src/audio/engine.js';
 import { nodeCounts } from '../../src/plan/nodeCounts.js';
 import { makeRenderPlan } from '../../src/plan/renderPlan.js';
 
-function engineFor(plan) {
-  const ctx = new FakeContext();
-  const engine = new WalkEngine(/** @type {any} */ (ctx), {
-    plan, buffers: fakeBuffersFor(ctx, plan), decoder: decoderFor(plan.settings.type, plan.settings.order),
-    AudioWorkletNode: /** @type {any} */ (ctx.AudioWorkletNode), refRadius: 1.5,
-  });
-  return { ctx, engine };
-}
 
-const arrayObject = {
-  type: 'fourChannelArray', name: 'arr', center: { x: 7, y: 6 }, centerDistance: 0.5, directivity: 0.5,
-  gain: 1, file: 'four.wav', channelMapping: { speaker1: 1, speaker2: 2, speaker3: 3, speaker4: 4 },
-};
-const scene = sceneOf([
-  mono({ name: 'a', position: { x: 2, y: 7, z: 1.2 }, NFC: 1 }),
-  mono({ name: 'b', position: { x: 8, y: 2, z: 2 }, file: 'other.wav' }),
-  arrayObject,
-]);
+const scene = graphTestScene();
 const kinds = (engine) => { const c = engine.nodeCounts(); delete c.total; return c; };
 const planKinds = (plan) => Object.fromEntries(Object.entries(plan.counts).filter(([k, v]) => k !== 'total' && v > 0));
 const W = { encoder: 'worklet' };
@@ -38,7 +22,7 @@ describe('engine graph with the encoder worklet', () => {
   ]) {
     it(`builds exactly the plan's node counts for ${settings.type} order ${settings.order}, images ${settings.imageOrder}, NFC ${settings.nfc}`, () => {
       const plan = planOf(scene, { ...settings, ...W });
-      const { ctx, engine } = engineFor(plan);
+      const { ctx, engine } = fakeEngine(plan);
       expect(kinds(engine)).toEqual(planKinds(plan));
       expect(ctx.nodes.length - 1).toBe(plan.counts.total);
     });
@@ -57,7 +41,7 @@ describe('engine graph with the encoder worklet', () => {
     const nodes = nodeCounts({ buffers: plan.buffers, paths: plan.paths, type: '3D', order: 4, channels: 25 });
     expect(nodes.nfc).toBe(7);
     expect(nodes.total - plan.counts.total).toBe(42 * 25 + 7 - 2 - 1);
-    const { ctx } = engineFor(plan);
+    const { ctx } = fakeEngine(plan);
     expect(ctx.nodes.filter((n) => n.name === 'walkthrough-nfc').length).toBe(0);
     const worklet = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
     expect(worklet.options.numberOfInputs).toBe(2);
@@ -70,7 +54,7 @@ describe('engine graph with the encoder worklet', () => {
 
   it('gives an NFC path one lane and tells the worklet which lanes to filter, with what radius', () => {
     const plan = planOf(scene, { type: '3D', order: 2, imageOrder: 0, nfc: true, ...W });
-    const { ctx } = engineFor(plan);
+    const { ctx } = fakeEngine(plan);
     const enc = ctx.nodes.find((n) => n.name === 'walkthrough-encoder');
     expect(ctx.nodes.find((n) => n.name === 'walkthrough-nfc')).toBeUndefined();
     const { laneChannels, nfc } = enc.options.processorOptions;
@@ -92,7 +76,7 @@ describe('engine graph with the encoder worklet', () => {
 
   it('sends only finite frames and gains, also for NaN poses, and ramps within 20 ms of a tick', () => {
     const plan = planOf(scene, { type: '3D', order: 3, imageOrder: 1, nfc: true, ...W });
-    const { ctx, engine } = engineFor(plan);
+    const { ctx, engine } = fakeEngine(plan);
     engine.start(0);
     for (let k = 1; k <= 20; k++) {
       ctx.currentTime = k * 0.01;
@@ -119,7 +103,7 @@ describe('engine graph with the encoder worklet', () => {
       planOf(scene, { type: '2D', order: 7, nfc: true, ...W }), planOf(scene, { type: '3D', order: 1, imageOrder: 2, nfc: true, ...W }),
       planOf(scene, { type: '3D', order: 1, imageOrder: 2, nfc: true, encoder: 'nodes' }),
     ];
-    const { ctx, engine } = engineFor(plans[0]);
+    const { ctx, engine } = fakeEngine(plans[0]);
     engine.start(0);
     let t = 0;
     for (let k = 1; k <= 100; k++) {

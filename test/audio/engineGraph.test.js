@@ -1,18 +1,10 @@
 import { describe, it, expect } from 'vitest';
-import { sceneOf, mono, planOf } from './helpers/scenes.js';
+import { sceneOf, mono, planOf, graphTestScene } from './helpers/scenes.js';
 import { fakeEngine, decoderFor } from './helpers/engineKit.js';
 import { FakeContext } from './fakeContext.js';
 import { WalkEngine } from '../../src/audio/engine.js';
 
-const arrayObject = {
-  type: 'fourChannelArray', name: 'arr', center: { x: 7, y: 6 }, centerDistance: 0.5, directivity: 0.5,
-  gain: 1, file: 'four.wav', channelMapping: { speaker1: 1, speaker2: 2, speaker3: 3, speaker4: 4 },
-};
-const scene = sceneOf([
-  mono({ name: 'a', position: { x: 2, y: 7, z: 1.2 }, NFC: 1 }),
-  mono({ name: 'b', position: { x: 8, y: 2, z: 2 }, file: 'other.wav' }),
-  arrayObject,
-]);
+const scene = graphTestScene();
 
 const settingsGrid = [
   { type: '3D', order: 0, imageOrder: 0, nfc: false },

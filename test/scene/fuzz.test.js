@@ -2,18 +2,8 @@ import { describe, it, expect } from 'vitest';
 import { parseScene } from '../../src/scene/parse.js';
 import { validateScene } from '../../src/scene/validate.js';
 import { validSceneValue, toText } from './scene-builder.js';
+import { rng as random } from '../support/rng.js';
 
-// Deterministic pseudo-random numbers (mulberry32) so a failure can be replayed.
-function random(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** every number anywhere in a value */
 function numbersIn(value, out = []) {

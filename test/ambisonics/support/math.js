@@ -1,20 +1,7 @@
 // Independent helpers for the tests: a seeded generator, rotations built from their textbook
 // definitions, Legendre polynomials and Gauss-Legendre nodes, none shared with src/.
 
-/**
- * Mulberry32: a tiny, deterministic generator so failures reproduce.
- * @param {number} seed
- */
-export function rng(seed) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+export { rng } from '../../support/rng.js';
 
 /** @param {number[]|Float64Array} A @param {number[]|Float64Array} B */
 export function mul3(A, B) {

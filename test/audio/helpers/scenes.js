@@ -37,3 +37,15 @@ export function mono(fields) {
 export function planOf(scene, settings = {}) {
   return makeRenderPlan(scene, { type: '3D', order: 1, imageOrder: 0, nfc: false, ...settings });
 }
+
+/** Two monos (one with NFC, another file) and a four-channel array: every kind of node at once. */
+export function graphTestScene() {
+  return sceneOf([
+    mono({ name: 'a', position: { x: 2, y: 7, z: 1.2 }, NFC: 1 }),
+    mono({ name: 'b', position: { x: 8, y: 2, z: 2 }, file: 'other.wav' }),
+    {
+      type: 'fourChannelArray', name: 'arr', center: { x: 7, y: 6 }, centerDistance: 0.5, directivity: 0.5,
+      gain: 1, file: 'four.wav', channelMapping: { speaker1: 1, speaker2: 2, speaker3: 3, speaker4: 4 },
+    },
+  ]);
+}

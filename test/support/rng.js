@@ -1,0 +1,16 @@
+// A seeded generator for tests, so a failing random case can be replayed.
+
+/**
+ * Mulberry32: a tiny, deterministic generator so failures reproduce.
+ * @param {number} seed
+ */
+export function rng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
